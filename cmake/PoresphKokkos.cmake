@@ -1,0 +1,29 @@
+# Finds Kokkos with the backend named by POREPH_BACKEND.
+# A user's own Kokkos (Kokkos_ROOT / Kokkos_DIR / CMAKE_PREFIX_PATH) is used as
+# is; when none is found, cmake/provide-kokkos.sh builds Kokkos 3.4.01 with
+# Serial+OpenMP once per machine into a cache prefix and that one is used.
+string(TOUPPER "${POREPH_BACKEND}" _poresph_backend)
+
+find_package(Kokkos 3.4 QUIET)
+if(NOT Kokkos_FOUND)
+  if(NOT POREPH_PROVIDE_KOKKOS)
+    message(FATAL_ERROR "poresph: no Kokkos found; set Kokkos_ROOT to a Kokkos install or enable POREPH_PROVIDE_KOKKOS")
+  endif()
+  if(NOT _poresph_backend MATCHES "^(SERIAL|OPENMP|DEFAULT)$")
+    message(FATAL_ERROR "poresph: backend ${POREPH_BACKEND} needs a Kokkos built for it: set Kokkos_ROOT")
+  endif()
+  message(STATUS "poresph: no Kokkos found, providing Kokkos 3.4.01 (Serial+OpenMP) via cmake/provide-kokkos.sh")
+  execute_process(COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/provide-kokkos.sh
+                  OUTPUT_VARIABLE _poresph_kokkos_prefix OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _poresph_rc)
+  if(NOT _poresph_rc EQUAL 0)
+    message(FATAL_ERROR "poresph: cmake/provide-kokkos.sh failed (exit ${_poresph_rc})")
+  endif()
+  find_package(Kokkos 3.4 REQUIRED PATHS "${_poresph_kokkos_prefix}" NO_DEFAULT_PATH)
+endif()
+
+if(NOT _poresph_backend STREQUAL "DEFAULT" AND NOT Kokkos_ENABLE_${_poresph_backend})
+  message(FATAL_ERROR "poresph: the Kokkos at ${Kokkos_DIR} has devices '${Kokkos_DEVICES}' but POREPH_BACKEND=${POREPH_BACKEND}; "
+                      "point Kokkos_ROOT at a Kokkos with that backend, or pick another backend")
+endif()
+message(STATUS "poresph: Kokkos ${Kokkos_VERSION} at ${Kokkos_DIR}, devices ${Kokkos_DEVICES}, backend ${POREPH_BACKEND}")

@@ -1,0 +1,74 @@
+#pragma once
+// Every difference between the Kokkos versions poresph supports (3.4.01 up to
+// 5.x) lives here, selected by KOKKOS_VERSION, so the rest of the code is
+// written once against these names.
+#include <Kokkos_Core.hpp>
+#include <string>
+
+namespace poresph {
+namespace compat {
+
+// Math functions moved from Kokkos::Experimental to Kokkos in 3.7 (the
+// Experimental names were removed in 4.x).
+#if KOKKOS_VERSION >= 30700
+using Kokkos::cbrt;
+using Kokkos::exp;
+using Kokkos::fabs;
+using Kokkos::floor;
+using Kokkos::isfinite;
+using Kokkos::pow;
+using Kokkos::sqrt;
+#else
+using Kokkos::Experimental::cbrt;
+using Kokkos::Experimental::exp;
+using Kokkos::Experimental::fabs;
+using Kokkos::Experimental::floor;
+using Kokkos::Experimental::isfinite;
+using Kokkos::Experimental::pow;
+using Kokkos::Experimental::sqrt;
+#endif
+
+// Kokkos::min/max (and numbers::pi_v) exist only from 3.7 on; these small
+// device-safe versions serve every version.
+template <class T>
+KOKKOS_INLINE_FUNCTION constexpr T min(T a, T b) {
+  return b < a ? b : a;
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION constexpr T max(T a, T b) {
+  return a < b ? b : a;
+}
+constexpr double pi = 3.14159265358979323846;
+
+// View::HostMirror is deprecated from 5.0; host_mirror_type is equivalent from
+// 4.5 and may be missing before.
+#if KOKKOS_VERSION >= 40500
+template <class V>
+using host_mirror_t = typename V::host_mirror_type;
+#else
+template <class V>
+using host_mirror_t = typename V::HostMirror;
+#endif
+
+// Initialisation with pass-through of Kokkos' own command-line arguments
+// (InitializationSettings appeared in 3.7; argc/argv works everywhere).
+inline void initialize(int& argc, char* argv[]) { Kokkos::initialize(argc, argv); }
+
+// KOKKOS_VERSION is major*10000 + minor*100 + patch in every supported version.
+inline std::string version_string() {
+  const int v = KOKKOS_VERSION;
+  return std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." + std::to_string(v % 100);
+}
+
+template <class ExecSpace>
+void fence(const ExecSpace& space, const char* what) {
+#if KOKKOS_VERSION >= 30600
+  space.fence(what);
+#else
+  (void)what;
+  space.fence();
+#endif
+}
+
+}  // namespace compat
+}  // namespace poresph

@@ -1,0 +1,26 @@
+#pragma once
+// The execution and memory space this build of poresph runs on, chosen at
+// configure time (POREPH_BACKEND); every kernel is a template on the space, so
+// the same source serves Serial, OpenMP and CUDA.
+#include "core/compat.hpp"
+
+namespace poresph {
+
+#if defined(POREPH_BACKEND_SERIAL)
+using ExecutionSpace = Kokkos::Serial;
+#elif defined(POREPH_BACKEND_OPENMP)
+using ExecutionSpace = Kokkos::OpenMP;
+#elif defined(POREPH_BACKEND_CUDA)
+using ExecutionSpace = Kokkos::Cuda;
+#else
+using ExecutionSpace = Kokkos::DefaultExecutionSpace;
+#endif
+using MemorySpace = ExecutionSpace::memory_space;
+
+// One line naming the backend, its concurrency and the Kokkos version.
+inline std::string backend_description() {
+  return std::string(ExecutionSpace::name()) + " (concurrency " + std::to_string(ExecutionSpace().concurrency()) +
+         "), Kokkos " + compat::version_string();
+}
+
+}  // namespace poresph

@@ -1,0 +1,62 @@
+#pragma once
+// A run's complete description, in SI units, independent of the file format.
+// Every field has the default a scene file may omit (see cases/README.md).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "neighbors/traversal.hpp"
+#include "physics/fluid.hpp"
+#include "physics/smoothing_kernels.hpp"
+
+namespace poresph {
+
+enum class WallModel { Paper, Dummy };
+
+// A solid region filled with stationary SPH particles on the fluid lattice.
+struct SolidSpec {
+  enum Kind { Sphere, Slab } kind = Sphere;  // Sphere is a circle in 2D
+  std::array<double, 3> centre{0, 0, 0};     // Sphere [m]
+  double diameter = 0.0;                     // Sphere [m]
+  int axis = 1;                              // Slab: normal direction
+  double lo = 0.0, hi = 0.0;                 // Slab: extent along axis [m], lo < hi
+  std::array<double, 3> velocity{0, 0, 0};   // prescribed wall velocity [m/s]
+};
+
+struct Scene {
+  std::string name = "scene";
+  int dim = 3;
+  std::array<double, 3> box{0, 0, 0};  // periodic cell side lengths [m]
+  double dx = 0.0;                     // particle spacing [m]
+  std::vector<SolidSpec> solids;
+
+  // Fluid
+  double rho0 = 1000.0;                       // reference density [kg/m^3]
+  double mu = 1.0;                            // dynamic viscosity [Pa s]
+  double c = 10.0;                            // sound speed at rho0 [m/s]
+  std::array<double, 3> body_force{0, 0, 0};  // per unit mass [m/s^2]
+  // Initial velocity field: "rest" or "taylor_green" (2D, amplitude U0 [m/s]).
+  std::string initial = "rest";
+  double initial_amplitude = 0.0;
+
+  // Numerics
+  KernelType kernel = KernelType::WendlandC2;
+  double h_ratio = 1.3;  // h / dx
+  WallModel wall = WallModel::Dummy;
+  ViscosityForm viscosity = ViscosityForm::Cleary;
+  double xi = 0.0;           // Cleary factor; 0 selects d + 2
+  double eta2_ratio = 0.01;  // eta^2 / h^2
+  double lj_strength = 0.0;  // paper walls: D [m^2/s^2]; 0 selects c^2
+  double cfl = 0.25, visc_number = 0.125, force_number = 0.25;
+  double density_bound = 0.05;  // stop when max |rho/rho0 - 1| exceeds it
+  double skin_ratio = 0.1;      // neighbour skin / support radius
+  bool reorder = true;          // sort particles by cell at each rebuild
+  Traversal traversal = Traversal::Team;
+
+  // Run control
+  double t_end = 0.0;       // simulated time [s]
+  long max_steps = 0;       // 0: no step limit
+  int guard_interval = 20;  // steps between checks for fluid inside solids
+};
+
+}  // namespace poresph

@@ -1,0 +1,290 @@
+#pragma once
+// Definitions of Solver's members; included only by the files that
+// instantiate it (solver/solver.cpp, tests, benchmarks).
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "solver/solver.hpp"
+
+namespace poresph {
+
+template <int D, class Kernel, class ExecSpace>
+Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
+    : scene_(scene),
+      space_(space),
+      model_{make_box<D>(scene),
+             Kernel(scene.h_ratio * scene.dx),
+             TaitEOS(scene.rho0, scene.c),
+             Viscosity<D>{},
+             RepulsiveWall<D>{},
+             scene.wall,
+             0.0,
+             0.0,
+             Vec<D>::zero()} {
+  const double h = model_.kernel.h;
+  const double xi = scene.xi > 0.0 ? scene.xi : D + 2.0;
+  model_.viscosity = {scene.viscosity, (scene.viscosity == ViscosityForm::Cleary ? 2.0 * xi : 2.0) * scene.mu,
+                      scene.eta2_ratio * h * h};
+  model_.repulsion = {scene.lj_strength > 0.0 ? scene.lj_strength : scene.c * scene.c, scene.dx};
+  model_.mass = scene.rho0 * std::pow(scene.dx, D);
+  model_.support2 = support() * support();
+  for (int d = 0; d < D; ++d) model_.g[d] = scene.body_force[d];
+
+  const Lattice<D> lat = build_lattice<D>(scene);
+  nfluid_ = lat.fluid;
+  nsolid_ = lat.solid;
+  const int n = nfluid_ + nsolid_;
+  p_ = particles_type(n);
+  auto x = Kokkos::create_mirror_view(p_.x);
+  auto v = Kokkos::create_mirror_view(p_.v);
+  auto vs = Kokkos::create_mirror_view(p_.v_start);
+  auto rho = Kokkos::create_mirror_view(p_.rho);
+  auto pr = Kokkos::create_mirror_view(p_.p);
+  auto type = Kokkos::create_mirror_view(p_.type);
+  auto id = Kokkos::create_mirror_view(p_.id);
+  const bool taylor_green = scene.initial == "taylor_green";
+  const double U = scene.initial_amplitude, k0 = 2.0 * compat::pi / scene.box[0], k1 = 2.0 * compat::pi / scene.box[1];
+  for (int i = 0; i < n; ++i) {
+    Vec<D> vi = lat.velocity[i];
+    double pi = 0.0;
+    if (taylor_green && lat.type[i] == Fluid) {
+      const double X = lat.x[i][0], Y = lat.x[i][1];
+      vi[0] = -U * std::cos(k0 * X) * std::sin(k1 * Y);
+      vi[1] = U * std::sin(k0 * X) * std::cos(k1 * Y);
+      pi = -0.25 * scene.rho0 * U * U * (std::cos(2 * k0 * X) + std::cos(2 * k1 * Y));
+    }
+    for (int d = 0; d < D; ++d) {
+      x(i, d) = lat.x[i][d];
+      v(i, d) = vi[d];
+      vs(i, d) = vi[d];
+    }
+    rho(i) = lat.type[i] == Fluid ? model_.eos.density(pi) : scene.rho0;
+    pr(i) = lat.type[i] == Fluid ? pi : 0.0;
+    type(i) = lat.type[i];
+    id(i) = i;
+  }
+  Kokkos::deep_copy(p_.x, x);
+  Kokkos::deep_copy(p_.v, v);
+  Kokkos::deep_copy(p_.v_start, vs);
+  Kokkos::deep_copy(p_.rho, rho);
+  Kokkos::deep_copy(p_.rho_start, rho);
+  Kokkos::deep_copy(p_.p, pr);
+  Kokkos::deep_copy(p_.type, type);
+  Kokkos::deep_copy(p_.id, id);
+
+  shapes_ = Kokkos::View<Shape<D>*, memory_space>("poresph::shapes", scene.solids.size());
+  auto shapes = Kokkos::create_mirror_view(shapes_);
+  for (std::size_t s = 0; s < scene.solids.size(); ++s) shapes(s) = make_shape<D>(scene.solids[s]);
+  Kokkos::deep_copy(shapes_, shapes);
+
+  skin_ = scene.skin_ratio * support();
+  cells_ = std::make_unique<CellList<D, ExecSpace>>(model_.box, support() + skin_);
+  rebuild_neighbors();
+  evaluate_forces();
+
+  // Speeds and accelerations of the initial state set the first time step.
+  const auto pv = p_;
+  double v2 = 0.0, a2 = 0.0;
+  Kokkos::parallel_reduce(
+      "poresph::initial_state", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
+      KOKKOS_LAMBDA(const int i, double& vm, double& am) {
+        if (pv.type(i) != Fluid) return;
+        vm = compat::max(vm, norm2(load<D>(pv.v, i)));
+        am = compat::max(am, norm2(load<D>(pv.a, i)));
+      },
+      Kokkos::Max<double>(v2), Kokkos::Max<double>(a2));
+  info_.v_max = std::sqrt(v2);
+  info_.a_max = std::sqrt(a2);
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::rebuild_neighbors() {
+  cells_->build(space_, p_.x);
+  if (scene_.reorder) {
+    p_.permute(space_, cells_->particles());
+    cells_->set_cell_ordered(space_);
+  }
+  drift_since_build_ = 0.0;
+  ++rebuilds_;
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::evaluate_forces() {
+  if (nsolid_ > 0 && model_.wall == WallModel::Dummy) {
+    for_each_particle(space_, "poresph::dummy_wall_state", *cells_, scene_.traversal,
+                      DummyWallState<D, Kernel, memory_space>{model_, cells_->view(), p_});
+    ++wall_launches_;
+  }
+  if (nsolid_ > 0)
+    for_each_particle(space_, "poresph::density_momentum", *cells_, scene_.traversal,
+                      DensityMomentum<D, Kernel, memory_space, true>{model_, cells_->view(), p_});
+  else
+    for_each_particle(space_, "poresph::density_momentum", *cells_, scene_.traversal,
+                      DensityMomentum<D, Kernel, memory_space, false>{model_, cells_->view(), p_});
+}
+
+template <int D, class Kernel, class ExecSpace>
+double Solver<D, Kernel, ExecSpace>::next_dt() const {
+  const double h = this->h();
+  const double nu = scene_.mu / scene_.rho0;
+  const double acoustic = scene_.cfl * h / (scene_.c + info_.v_max);
+  const double viscous = scene_.visc_number * h * h / nu;
+  const double force = info_.a_max > 0.0 ? scene_.force_number * std::sqrt(h / info_.a_max) : 1e300;
+  return std::min({acoustic, viscous, force});
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::half_drift_and_predict(double dt) {
+  const auto p = p_;
+  const auto box = model_.box;
+  const auto eos = model_.eos;
+  Kokkos::parallel_for(
+      "poresph::predict", Kokkos::RangePolicy<ExecSpace>(space_, 0, p.n), KOKKOS_LAMBDA(const int i) {
+        if (p.type(i) != Fluid) return;
+        const Vec<D> v = load<D>(p.v, i);
+        store<D>(p.v_start, i, v);
+        store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
+        store<D>(p.v, i, v + (0.5 * dt) * load<D>(p.a, i));
+        p.rho_start(i) = p.rho(i);
+        p.rho(i) += 0.5 * dt * p.drho(i);
+        p.p(i) = eos.pressure(p.rho(i));
+      });
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::finish_step(double dt) {
+  const auto p = p_;
+  const auto box = model_.box;
+  const auto eos = model_.eos;
+  double v2 = 0.0, a2 = 0.0, dev = 0.0;
+  int bad = 0;
+  Kokkos::parallel_reduce(
+      "poresph::correct", Kokkos::RangePolicy<ExecSpace>(space_, 0, p.n),
+      KOKKOS_LAMBDA(const int i, double& vm, double& am, double& dm, int& nonfinite) {
+        if (p.type(i) != Fluid) return;
+        const Vec<D> a = load<D>(p.a, i);
+        const Vec<D> v = load<D>(p.v_start, i) + dt * a;
+        store<D>(p.v, i, v);
+        store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
+        const double rho = p.rho_start(i) + dt * p.drho(i);
+        p.rho(i) = rho;
+        p.p(i) = eos.pressure(rho);
+        const double v2i = norm2(v), a2i = norm2(a);
+        if (!compat::isfinite(v2i) || !compat::isfinite(a2i) || !compat::isfinite(rho)) ++nonfinite;
+        vm = compat::max(vm, v2i);
+        am = compat::max(am, a2i);
+        dm = compat::max(dm, compat::fabs(rho * eos.inv_rho0 - 1.0));
+      },
+      Kokkos::Max<double>(v2), Kokkos::Max<double>(a2), Kokkos::Max<double>(dev), Kokkos::Sum<int>(bad));
+  info_.v_max = std::sqrt(v2);
+  info_.a_max = std::sqrt(a2);
+  info_.density_deviation = dev;
+  drift_since_build_ += 0.5 * dt * info_.v_max;
+  if (bad > 0) fail("non-finite velocity, acceleration or density", -1);
+  if (dev > scene_.density_bound)
+    fail("density deviation " + std::to_string(dev) +
+             " exceeds the bound density_bound = " + std::to_string(scene_.density_bound),
+         -2);
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::step(double dt_cap) {
+  const double dt_free = next_dt();
+  const double dt = std::min(dt_free, dt_cap);
+  info_.limiter = dt_cap < dt_free ? DtLimiter::EndTime : info_.limiter;
+  if (dt_cap >= dt_free) {
+    const double h = this->h();
+    const double acoustic = scene_.cfl * h / (scene_.c + info_.v_max);
+    const double viscous = scene_.visc_number * h * h / (scene_.mu / scene_.rho0);
+    info_.limiter = dt == acoustic ? DtLimiter::Acoustic : dt == viscous ? DtLimiter::Viscous : DtLimiter::Force;
+  }
+  info_.dt = dt;
+  half_drift_and_predict(dt);
+  drift_since_build_ += 0.5 * dt * info_.v_max;
+  if (drift_since_build_ > 0.5 * skin_) rebuild_neighbors();
+  evaluate_forces();
+  time_ += dt;
+  ++steps_;
+  finish_step(dt);
+  if (nsolid_ > 0 && scene_.guard_interval > 0 && steps_ % scene_.guard_interval == 0) check_penetration();
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::check_penetration() const {
+  if (shapes_.extent(0) == 0) return;
+  const auto p = p_;
+  const auto shapes = shapes_;
+  const auto box = model_.box;
+  const int nshapes = static_cast<int>(shapes.extent(0));
+  // A fluid particle deeper than half a spacing has crossed the first solid layer.
+  const double limit = -0.5 * scene_.dx;
+  int inside = 0;
+  Kokkos::parallel_reduce(
+      "poresph::penetration_guard", Kokkos::RangePolicy<ExecSpace>(space_, 0, p.n),
+      KOKKOS_LAMBDA(const int i, int& count) {
+        if (p.type(i) != Fluid) return;
+        const Vec<D> x = load<D>(p.x, i);
+        for (int s = 0; s < nshapes; ++s)
+          if (shapes(s).signed_distance(x, box) < limit) {
+            ++count;
+            return;
+          }
+      },
+      Kokkos::Sum<int>(inside));
+  if (inside > 0) fail(std::to_string(inside) + " fluid particle(s) inside a solid", -3);
+}
+
+// Diagnosis: the worst particle for the failed criterion (-1 non-finite,
+// -2 density, -3 penetration), with its state and nearest solid.
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::fail(const std::string& what, int criterion) const {
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.x);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.v);
+  auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.rho);
+  auto type = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.type);
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.id);
+  std::vector<Shape<D>> shapes;
+  for (const auto& s : scene_.solids) shapes.push_back(make_shape<D>(s));
+  auto nearest = [&](int i, int& which) {
+    double best = std::numeric_limits<double>::infinity();
+    which = -1;
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+      const double sd = shapes[s].signed_distance(load<D>(x, i), model_.box);
+      if (sd < best) best = sd, which = static_cast<int>(s);
+    }
+    return best;
+  };
+  int worst = -1;
+  double score = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < p_.n; ++i) {
+    if (type(i) != Fluid) continue;
+    double s = 0.0;
+    int which = -1;
+    if (criterion == -1) {
+      s = std::isfinite(rho(i)) && std::isfinite(norm2(load<D>(v, i))) ? 0.0 : 1.0;
+    } else if (criterion == -2) {
+      s = std::abs(rho(i) / scene_.rho0 - 1.0);
+    } else {
+      s = -nearest(i, which);
+    }
+    if (s > score) score = s, worst = i;
+  }
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "unstable run stopped at step " << steps_ << ", t = " << time_ << " s, dt = " << info_.dt << " s (limited by "
+      << to_string(info_.limiter) << "): " << what;
+  if (worst >= 0) {
+    msg << "; particle " << id(worst) << " (fluid) at (";
+    for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << x(worst, d);
+    msg << ") m, density " << rho(worst) << " kg/m^3, velocity (";
+    for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << v(worst, d);
+    msg << ") m/s";
+    int which = -1;
+    const double sd = nearest(worst, which);
+    if (which >= 0) msg << ", nearest solid #" << which << " at signed distance " << sd << " m";
+  }
+  throw InstabilityError(msg.str());
+}
+
+}  // namespace poresph

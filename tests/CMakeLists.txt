@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(poresph_tests
   main.cpp
   test_neighbors.cpp
+  test_flows.cpp
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)

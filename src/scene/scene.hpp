@@ -43,11 +43,14 @@ struct Scene {
   KernelType kernel = KernelType::WendlandC2;
   double h_ratio = 1.3;  // h / dx
   WallModel wall = WallModel::Dummy;
-  ViscosityForm viscosity = ViscosityForm::Cleary;
-  double xi = 0.0;           // Cleary factor; 0 selects d + 2
+  ViscosityForm viscosity = ViscosityForm::Morris;
+  double xi = 0.0;           // viscous constant (Cleary xi); 0 calibrates it on the lattice
   double eta2_ratio = 0.01;  // eta^2 / h^2
   double lj_strength = 0.0;  // paper walls: D [m^2/s^2]; 0 selects c^2
-  double cfl = 0.25, visc_number = 0.125, force_number = 0.25;
+  // dt = min(cfl h/(c+|v|max), visc_number h^2/nu, force_number sqrt(h/|a|max));
+  // visc_number 0 selects 0.125 (Morris) or 0.125/3 (Cleary, whose grad div v
+  // term triples the diffusivity of compression modes).
+  double cfl = 0.25, visc_number = 0.0, force_number = 0.25;
   double density_bound = 0.05;  // stop when max |rho/rho0 - 1| exceeds it
   double skin_ratio = 0.1;      // neighbour skin / support radius
   bool reorder = true;          // sort particles by cell at each rebuild

@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/config.hpp"
@@ -61,8 +62,12 @@ class Solver {
   const StepInfo& last_step() const { return info_; }
   double h() const { return model_.kernel.h; }
   double support() const { return Kernel::support_ratio * model_.kernel.h; }
-  // The time step the next step() will take (before any cap).
-  double next_dt() const;
+  // The time step the next step() will take before any cap, and what limits it.
+  std::pair<double, DtLimiter> choose_dt() const;
+  double viscous_number() const {
+    if (scene_.visc_number > 0.0) return scene_.visc_number;
+    return scene_.viscosity == ViscosityForm::Cleary ? 0.125 / 3.0 : 0.125;
+  }
   // Throws InstabilityError if a fluid particle lies inside a solid.
   void check_penetration() const;
   // Kernel launches of the wall extrapolation so far (zero without solids).

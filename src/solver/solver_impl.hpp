@@ -9,6 +9,33 @@
 
 namespace poresph {
 
+// The constant that makes the discrete viscous sum exact for u_x = f(y) on a
+// lattice of spacing dx: with v_ab,x = -r_y^2 f''/2 to second order,
+//   Cleary: a_x = -xi nu f'' sum_b V r_x^2 r_y^2 F / (r^2 + eta^2)  ->  xi = -1 / sum(...)
+//   Morris: a_x = -k nu f'' sum_b V r^2 r_y^2 F / (r^2 + eta^2)      ->  k = -1 / sum(...)
+// In the continuum the sums are -1/(d+2) and -1.
+template <int D, class Kernel>
+double viscous_lattice_constant(const Kernel& kernel, double dx, ViscosityForm form, double eta2) {
+  const double support = Kernel::support_ratio * kernel.h;
+  const int reach = static_cast<int>(std::ceil(support / dx));
+  const double volume = std::pow(dx, D);
+  double sum = 0.0;
+  int idx[3] = {-reach, -reach, -reach};
+  while (idx[D - 1] <= reach) {
+    double r[3] = {0, 0, 0}, r2 = 0.0;
+    for (int d = 0; d < D; ++d) r[d] = idx[d] * dx, r2 += r[d] * r[d];
+    if (r2 > 0.0 && r2 < support * support) {
+      const double f = kernel.grad_factor(std::sqrt(r2)) / (r2 + eta2);
+      sum += volume * (form == ViscosityForm::Cleary ? r[0] * r[0] : r2) * r[1] * r[1] * f;
+    }
+    for (int d = 0; d < D; ++d) {
+      if (++idx[d] <= reach || d == D - 1) break;
+      idx[d] = -reach;
+    }
+  }
+  return -1.0 / sum;
+}
+
 template <int D, class Kernel, class ExecSpace>
 Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
     : scene_(scene),
@@ -23,9 +50,14 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
              0.0,
              Vec<D>::zero()} {
   const double h = model_.kernel.h;
-  const double xi = scene.xi > 0.0 ? scene.xi : D + 2.0;
-  model_.viscosity = {scene.viscosity, (scene.viscosity == ViscosityForm::Cleary ? 2.0 * xi : 2.0) * scene.mu,
-                      scene.eta2_ratio * h * h};
+  const double eta2 = scene.eta2_ratio * h * h;
+  // Viscous constant: xi for the Cleary form, a unit factor for Morris. By
+  // default it is calibrated on the particle lattice (docs/method.md) so that a
+  // shear flow u_x(y) feels exactly mu u'' on the initial lattice; the
+  // continuum values are xi = d + 2 and 1.
+  const double visc_factor =
+      scene.xi > 0.0 ? scene.xi : viscous_lattice_constant<D>(model_.kernel, scene.dx, scene.viscosity, eta2);
+  model_.viscosity = {scene.viscosity, 2.0 * visc_factor * scene.mu, eta2};
   model_.repulsion = {scene.lj_strength > 0.0 ? scene.lj_strength : scene.c * scene.c, scene.dx};
   model_.mass = scene.rho0 * std::pow(scene.dx, D);
   model_.support2 = support() * support();
@@ -125,13 +157,14 @@ void Solver<D, Kernel, ExecSpace>::evaluate_forces() {
 }
 
 template <int D, class Kernel, class ExecSpace>
-double Solver<D, Kernel, ExecSpace>::next_dt() const {
+std::pair<double, DtLimiter> Solver<D, Kernel, ExecSpace>::choose_dt() const {
   const double h = this->h();
   const double nu = scene_.mu / scene_.rho0;
   const double acoustic = scene_.cfl * h / (scene_.c + info_.v_max);
-  const double viscous = scene_.visc_number * h * h / nu;
+  const double viscous = viscous_number() * h * h / nu;
   const double force = info_.a_max > 0.0 ? scene_.force_number * std::sqrt(h / info_.a_max) : 1e300;
-  return std::min({acoustic, viscous, force});
+  if (acoustic <= viscous && acoustic <= force) return {acoustic, DtLimiter::Acoustic};
+  return viscous <= force ? std::make_pair(viscous, DtLimiter::Viscous) : std::make_pair(force, DtLimiter::Force);
 }
 
 template <int D, class Kernel, class ExecSpace>
@@ -190,15 +223,9 @@ void Solver<D, Kernel, ExecSpace>::finish_step(double dt) {
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::step(double dt_cap) {
-  const double dt_free = next_dt();
+  const auto [dt_free, limiter] = choose_dt();
   const double dt = std::min(dt_free, dt_cap);
-  info_.limiter = dt_cap < dt_free ? DtLimiter::EndTime : info_.limiter;
-  if (dt_cap >= dt_free) {
-    const double h = this->h();
-    const double acoustic = scene_.cfl * h / (scene_.c + info_.v_max);
-    const double viscous = scene_.visc_number * h * h / (scene_.mu / scene_.rho0);
-    info_.limiter = dt == acoustic ? DtLimiter::Acoustic : dt == viscous ? DtLimiter::Viscous : DtLimiter::Force;
-  }
+  info_.limiter = dt_cap < dt_free ? DtLimiter::EndTime : limiter;
   info_.dt = dt;
   half_drift_and_predict(dt);
   drift_since_build_ += 0.5 * dt * info_.v_max;

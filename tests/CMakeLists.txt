@@ -6,6 +6,8 @@ add_executable(poresph_tests
   main.cpp
   test_neighbors.cpp
   test_flows.cpp
+  test_kernels.cpp
+  test_conservation.cpp
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)

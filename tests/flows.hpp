@@ -24,7 +24,7 @@ inline Scene channel(int dim, int across, WallModel wall, KernelType kernel, dou
   const double support = (kernel == KernelType::Quintic ? 3.0 : 2.0) * s.h_ratio * s.dx;
   const int layers = static_cast<int>(std::ceil(support / s.dx));
   const double y0 = layers * s.dx;
-  const double periodic = 8 * s.dx;  // > 2 support radii
+  const double periodic = (dim == 2 ? 8 : 6) * s.dx;  // > 2 support radii
   s.box = {periodic, L + 2 * y0, periodic};
   SolidSpec bottom;
   bottom.kind = SolidSpec::Slab;

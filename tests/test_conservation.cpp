@@ -1,0 +1,95 @@
+// Conservation and symmetry: mass, momentum against the body-force impulse,
+// rest stays rest (with and without walls), and Serial vs OpenMP agreement.
+#include <gtest/gtest.h>
+
+#include "flows.hpp"
+#include "solver/solver_impl.hpp"
+
+using namespace poresph;
+using namespace poresph::testing;
+
+namespace {
+
+Scene periodic_fluid() {
+  Scene s;
+  s.dim = 2;
+  const int n = 24;
+  const double L = 1e-3;
+  s.dx = L / n;
+  s.box = {L, L, 0};
+  s.mu = 1e-3;
+  s.c = 0.05;
+  s.initial = "taylor_green";
+  s.initial_amplitude = 1e-3;
+  s.body_force = {3e-3, -1e-3, 0};
+  return s;
+}
+
+template <class SolverT>
+std::array<double, 2> momentum(const SolverT& solver) {
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().v);
+  std::array<double, 2> m{0, 0};
+  for (int i = 0; i < solver.particles().n; ++i)
+    for (int d = 0; d < 2; ++d) m[d] += solver.model().mass * v(i, d);
+  return m;
+}
+
+}  // namespace
+
+TEST(Conservation, MomentumEqualsBodyForceImpulse) {
+  const Scene s = periodic_fluid();
+  Solver<2, WendlandC2<2>> solver(s);
+  const auto m0 = momentum(solver);
+  const double total_mass = solver.model().mass * solver.particles().n;
+  for (int k = 0; k < 200; ++k) solver.step();
+  const auto m1 = momentum(solver);
+  for (int d = 0; d < 2; ++d) {
+    const double impulse = total_mass * s.body_force[d] * solver.time();
+    const double residual = std::abs(m1[d] - m0[d] - impulse) / std::abs(impulse);
+    std::printf("[conservation] momentum %c: relative deviation from body-force impulse %.1e\n", "xy"[d], residual);
+    EXPECT_LT(residual, 1e-10);
+  }
+  // Mass is carried by particles of fixed mass: none may be lost or created.
+  EXPECT_EQ(solver.particles().n, solver.fluid_count());
+}
+
+TEST(Conservation, RestStaysAtRest) {
+  for (WallModel wall : {WallModel::Dummy, WallModel::Paper}) {
+    Scene s = channel(2, 20, wall, KernelType::WendlandC2, 1.3, 1e-6, 0.0);
+    s.c = 0.01;
+    Solver<2, WendlandC2<2>> solver(s);
+    for (int k = 0; k < 300; ++k) solver.step();
+    EXPECT_LT(solver.last_step().v_max, 1e-15) << "wall model " << int(wall);
+    EXPECT_LT(solver.last_step().density_deviation, 1e-12);
+  }
+}
+
+#if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
+namespace poresph {
+template class Solver<2, WendlandC2<2>, Kokkos::Serial>;
+template class Solver<2, WendlandC2<2>, Kokkos::OpenMP>;
+}  // namespace poresph
+
+TEST(Backends, SerialAndOpenMPAgree) {
+  const Scene s = channel(2, 20, WallModel::Dummy, KernelType::WendlandC2, 1.3, 1e-6, 8e-3);
+  Solver<2, WendlandC2<2>, Kokkos::Serial> serial(s);
+  Solver<2, WendlandC2<2>, Kokkos::OpenMP> openmp(s);
+  for (int k = 0; k < 400; ++k) {
+    serial.step();
+    openmp.step();
+  }
+  auto vs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), serial.particles().v);
+  auto vo = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), openmp.particles().v);
+  auto is = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), serial.particles().id);
+  auto io = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), openmp.particles().id);
+  double diff = 0.0;
+  for (int i = 0; i < serial.particles().n; ++i) {
+    ASSERT_EQ(is(i), io(i)) << "particle order differs";
+    for (int d = 0; d < 2; ++d) diff = std::max(diff, std::abs(vs(i, d) - vo(i, d)));
+  }
+  const double rel = diff / serial.last_step().v_max;
+  std::printf("[backends] Serial vs OpenMP after 400 steps: max |dv| / v_max = %.1e\n", rel);
+  EXPECT_LT(rel, 1e-10);
+  EXPECT_DOUBLE_EQ(serial.time(), openmp.time());
+}
+#endif

@@ -1,15 +1,18 @@
 string(TOUPPER "${POREPH_BACKEND}" _backend)
 
 add_library(poresph_lib
+  analysis/references.cpp
+  io/output.cpp
+  scene/scene_file.cpp
   solver/solver.cpp
 )
 add_library(poresph::poresph ALIAS poresph_lib)
 set_target_properties(poresph_lib PROPERTIES OUTPUT_NAME poresph)
 target_include_directories(poresph_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(poresph_lib PUBLIC POREPH_BACKEND_${_backend} POREPH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen fmt::fmt)
+target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus HDF5::HDF5)
 target_compile_options(poresph_lib PRIVATE -Wall -Wextra)
 
-add_executable(poresph app/main.cpp)
-target_link_libraries(poresph PRIVATE poresph::poresph)
+add_executable(poresph app/main.cpp app/run.cpp)
+target_link_libraries(poresph PRIVATE poresph::poresph CLI11::CLI11)
 target_compile_options(poresph PRIVATE -Wall -Wextra)

@@ -12,3 +12,48 @@ add_executable(poresph_tests
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(poresph_tests TEST_PREFIX "${POREPH_BACKEND}." DISCOVERY_TIMEOUT 60)
+
+# Regression tests of the real executable (CabanaPD style): the smoke case,
+# output read back by h5py, and bad input rejected with one line and exit 2.
+set(POREPH_EXE $<TARGET_FILE:poresph>)
+set(CLI_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set(RUNS ${CMAKE_CURRENT_BINARY_DIR}/runs)
+add_test(NAME ${POREPH_BACKEND}.cli.smoke
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke --overwrite --quiet)
+set_tests_properties(${POREPH_BACKEND}.cli.smoke PROPERTIES FIXTURES_SETUP smoke_run
+                     PASS_REGULAR_EXPRESSION "completed.*")
+add_test(NAME ${POREPH_BACKEND}.cli.readback COMMAND /usr/bin/python3 ${CLI_DIR}/check_output.py ${RUNS}/smoke)
+set_tests_properties(${POREPH_BACKEND}.cli.readback PROPERTIES FIXTURES_REQUIRED smoke_run)
+add_test(NAME ${POREPH_BACKEND}.cli.no_overwrite
+         COMMAND ${CLI_DIR}/expect.sh 2 "not empty.*--overwrite" ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke)
+set_tests_properties(${POREPH_BACKEND}.cli.no_overwrite PROPERTIES FIXTURES_REQUIRED smoke_run)
+
+# Each bad case: its name, the expected message, and the arguments applied
+# to tests/cli/bad/base.toml.
+function(add_bad_case name regex)
+  add_test(NAME ${POREPH_BACKEND}.cli.bad_${name}
+           COMMAND ${CLI_DIR}/expect.sh 2 "bad/base.toml: ${regex}" ${POREPH_EXE} check ${CLI_DIR}/bad/base.toml ${ARGN})
+endfunction()
+add_bad_case(unknown_key "key 'fluid.viscosty': unknown key \\(did you mean 'fluid.viscosity'\\?\\)" --set fluid.viscosty=2)
+add_bad_case(wrong_type "key 'fluid.density': expected a number, got a string" --set fluid.density='heavy')
+add_bad_case(negative_spacing "key 'resolution.spacing': expected a positive value" --set resolution.spacing=-0.001)
+add_bad_case(non_finite "key 'fluid.viscosity': expected a finite number" --set fluid.viscosity=nan)
+add_bad_case(grain_too_wide "key 'grain\\[0\\].diameter': grain of 0.004000 m is wider than the cell"
+             --set "cell.size=[0.003,0.003]")
+add_bad_case(fraction_too_high "key 'cell.solid_fraction': give either cell.size or cell.solid_fraction"
+             --set cell.solid_fraction=0.8)
+add_bad_case(gap_unresolved "key 'resolution.spacing': the gap of .* holds no fluid particle" --set resolution.spacing=0.0003
+             --set "cell.size=[0.0042,0.0042]")
+add_bad_case(bad_choice "key 'numerics.kernel': expected one of cubic_spline, quintic, wendland_c2, got 'gauss'"
+             --set numerics.kernel=gauss)
+add_bad_case(not_multiple "key 'resolution.spacing': cell side .* is not a whole number of spacings"
+             --set resolution.spacing=0.0003)
+add_bad_case(missing_end "key 'run.end_time': expected a positive value" --set run.end_time=0)
+add_bad_case(wrong_dimension "key 'scene.dimension': expected 2 or 3, got 4" --set scene.dimension=4)
+add_test(NAME ${POREPH_BACKEND}.cli.bad_fraction_above_packing
+         COMMAND ${CLI_DIR}/expect.sh 2 "fraction.toml: key 'cell.solid_fraction': expected a value in \\(0, 0.785398\\]"
+                 ${POREPH_EXE} check ${CLI_DIR}/bad/fraction.toml)
+add_test(NAME ${POREPH_BACKEND}.cli.bad_malformed
+         COMMAND ${CLI_DIR}/expect.sh 2 "malformed.toml:1: malformed TOML" ${POREPH_EXE} check ${CLI_DIR}/bad/malformed.toml)
+add_test(NAME ${POREPH_BACKEND}.cli.unwritable
+         COMMAND ${CLI_DIR}/expect.sh 2 "/proc/poresph: cannot create output directory" ${POREPH_EXE} run ${CLI_DIR}/bad/base.toml -o /proc/poresph)

@@ -1,10 +1,64 @@
+// poresph command line: run a scene, list the scene keys.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "app/run.hpp"
 #include "core/config.hpp"
+#include "io/output.hpp"
+#include "scene/scene_file.hpp"
 
 int main(int argc, char* argv[]) {
-  poresph::compat::initialize(argc, argv);
-  std::printf("poresph on %s\n", poresph::backend_description().c_str());
-  Kokkos::finalize();
-  return 0;
+  CLI::App app{
+      "poresph: permeability of porous media by SPH at the grain level (Kokkos).\n"
+      "Kokkos options (--kokkos-num-threads=N, ...) are passed through to Kokkos."};
+  app.allow_extras();  // Kokkos' own arguments
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("poresph ") + POREPH_VERSION);
+
+  poresph::RunOptions opt;
+  std::vector<std::string> overrides;
+  auto* run = app.add_subcommand("run", "Run a scene file to its end time and write its output directory");
+  run->add_option("case", opt.scene_file, "Scene file (TOML)")->required();
+  run->add_option("-o,--output", opt.output, "Output directory (default: runs/<scene name>)");
+  run->add_option("--set", overrides, "Override a scene key, e.g. --set run.end_time=0.1 (repeatable)");
+  run->add_flag("--overwrite", opt.overwrite, "Replace the files of an existing output directory");
+  run->add_flag("-q,--quiet", opt.quiet, "No progress line");
+  run->allow_extras();
+
+  auto* keys = app.add_subcommand("keys", "Print the reference of every scene-file key (Markdown)");
+  auto* check = app.add_subcommand("check", "Validate a scene file and exit");
+  std::string check_file;
+  check->add_option("case", check_file, "Scene file (TOML)")->required();
+  check->add_option("--set", overrides, "Override a scene key (repeatable)");
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (*keys) {
+    std::fputs(poresph::scene_key_reference().c_str(), stdout);
+    return 0;
+  }
+  try {
+    const std::string file = *check ? check_file : opt.scene_file;
+    const poresph::Scene scene = poresph::load_scene(file, overrides);
+    if (*check) {
+      std::printf("%s: valid (%dD, spacing %g m)\n", file.c_str(), scene.dim, scene.dx);
+      return 0;
+    }
+    if (opt.output.empty()) opt.output = "runs/" + scene.name;
+    poresph::compat::initialize(argc, argv);
+    int status = 0;
+    try {
+      status = poresph::run_scene(scene, opt);
+    } catch (...) {
+      Kokkos::finalize();
+      throw;
+    }
+    Kokkos::finalize();
+    return status;
+  } catch (const poresph::SceneError& e) {
+    std::fprintf(stderr, "poresph: %s\n", e.what());
+  } catch (const poresph::OutputError& e) {
+    std::fprintf(stderr, "poresph: %s\n", e.what());
+  }
+  return 2;
 }

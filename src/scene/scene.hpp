@@ -60,6 +60,10 @@ struct Scene {
   double t_end = 0.0;       // simulated time [s]
   long max_steps = 0;       // 0: no step limit
   int guard_interval = 20;  // steps between checks for fluid inside solids
+
+  // Output
+  double sample_interval = 0.0;    // time-series row every this many s; 0: 200 rows per run
+  double snapshot_interval = 0.0;  // particle snapshot every this many s; 0: none
 };
 
 }  // namespace poresph

@@ -40,6 +40,7 @@ struct StepInfo {
 template <int D, class Kernel, class ExecSpace = ExecutionSpace>
 class Solver {
  public:
+  static constexpr int dimension = D;
   using memory_space = typename ExecSpace::memory_space;
   using particles_type = Particles<D, memory_space>;
 

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# One-command set-up for a fresh Debian 12 machine: installs the missing
+# Debian packages, provides Kokkos (built once per machine), builds, and then
+#   run [CASE.toml]  builds the OpenMP configuration and runs a case
+#   test             builds Serial and OpenMP and runs the whole suite on each
+# Safe to repeat: nothing is downloaded or rebuilt that is already there.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash cmake/install-deps.sh
+bash cmake/provide-kokkos.sh >/dev/null
+
+mode=${1:-run}
+case "$mode" in
+  run)
+    cmake --preset openmp >/dev/null
+    cmake --build --preset openmp
+    export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
+    ./build/openmp/src/poresph run "${2:-cases/cylinder-2d-0.064.toml}" --overwrite
+    ;;
+  test)
+    for preset in serial openmp; do
+      cmake --preset "$preset" >/dev/null
+      cmake --build --preset "$preset"
+      ctest --preset "$preset"
+    done
+    ;;
+  *)
+    echo "usage: bash cmake/bootstrap.sh run [CASE.toml] | test" >&2
+    exit 2
+    ;;
+esac

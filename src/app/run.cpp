@@ -1,0 +1,249 @@
+#include "app/run.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "analysis/flow_stats.hpp"
+#include "analysis/references.hpp"
+#include "core/config.hpp"
+#include "io/output.hpp"
+#include "scene/scene_file.hpp"
+#include "solver/solver.hpp"
+
+namespace poresph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <class SolverT>
+SnapshotData snapshot(const SolverT& solver) {
+  constexpr int D = SolverT::dimension;
+  const auto& p = solver.particles();
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.v);
+  auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.rho);
+  auto pr = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.p);
+  auto type = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.type);
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.id);
+  SnapshotData s;
+  s.time = solver.time();
+  s.step = solver.steps();
+  s.n = p.n;
+  s.position.assign(3 * p.n, 0.0);
+  s.velocity.assign(3 * p.n, 0.0);
+  for (int i = 0; i < p.n; ++i) {
+    for (int d = 0; d < D; ++d) s.position[3 * i + d] = x(i, d), s.velocity[3 * i + d] = v(i, d);
+    s.density.push_back(rho(i));
+    s.pressure.push_back(pr(i));
+    s.type.push_back(type(i));
+    s.id.push_back(id(i));
+  }
+  return s;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+// The permeability measured from the last sample, with the exact reference
+// for a single grain in the periodic cell (simple cubic or square array).
+struct Permeability {
+  bool available = false;
+  double k_darcy = 0, k_interstitial = 0, reynolds = 0;
+  double porosity_discrete = 0, porosity_nominal = 0, solid_fraction = 0;
+  Reference reference{0, ""};
+};
+
+template <int D>
+Permeability permeability(const Scene& s, const FlowStats& f, int nfluid) {
+  Permeability k;
+  double g2 = 0;
+  for (int d = 0; d < D; ++d) g2 += s.body_force[d] * s.body_force[d];
+  if (g2 == 0) return k;
+  const double g = std::sqrt(g2);
+  double us = 0, ui = 0, volume = 1, solid = 0;
+  for (int d = 0; d < D; ++d) {
+    us += f.superficial[d] * s.body_force[d] / g;
+    ui += f.mean[d] * s.body_force[d] / g;
+    volume *= s.box[d];
+  }
+  int grains = 0;
+  double diameter = 0;
+  for (const auto& sp : s.solids) {
+    if (sp.kind != SolidSpec::Sphere) return k;  // walls: not a grain array
+    ++grains;
+    diameter = sp.diameter;
+    solid += D == 3 ? M_PI * std::pow(sp.diameter, 3) / 6 : M_PI * sp.diameter * sp.diameter / 4;
+  }
+  k.available = true;
+  k.k_darcy = s.mu * us / (s.rho0 * g);
+  k.k_interstitial = s.mu * ui / (s.rho0 * g);
+  k.porosity_nominal = 1 - solid / volume;
+  k.porosity_discrete = nfluid * std::pow(s.dx, D) / volume;
+  k.solid_fraction = solid / volume;
+  k.reynolds = s.rho0 * std::abs(ui) * (diameter > 0 ? diameter : s.box[0]) / s.mu;
+  const bool cubic = [&] {
+    for (int d = 1; d < D; ++d)
+      if (std::abs(s.box[d] - s.box[0]) > 1e-9 * s.box[0]) return false;
+    return true;
+  }();
+  if (grains == 1 && cubic) {
+    try {
+      k.reference = D == 3 ? sphere_array_permeability(diameter, k.solid_fraction)
+                           : cylinder_array_permeability(diameter, k.solid_fraction);
+    } catch (const std::exception&) {
+      k.reference = {0, ""};
+    }
+  }
+  return k;
+}
+
+template <int D, class Kernel>
+int run(const Scene& s, const RunOptions& opt) {
+  OutputDir out(opt.output, opt.overwrite);
+  const auto wall_start = Clock::now();
+  Solver<D, Kernel> solver(s);
+  const double cell_volume = solver.box().volume();
+  const bool progress = !opt.quiet && isatty(STDERR_FILENO);
+  std::vector<std::string> columns = {"time_s", "dt_s", "kinetic_energy_J", "max_density_deviation"};
+  const char* axes = "xyz";
+  for (int d = 0; d < D; ++d) columns.push_back(std::string("mean_u") + axes[d] + "_m_per_s");
+  for (int d = 0; d < D; ++d) columns.push_back(std::string("superficial_u") + axes[d] + "_m_per_s");
+  columns.push_back("dt_limiter");
+  CsvWriter series(out, "timeseries.csv", columns);
+  SnapshotSeries snapshots(out);
+  const double sample_dt = s.sample_interval > 0 ? s.sample_interval : s.t_end / 200;
+  double next_sample = 0.0, next_snapshot = s.snapshot_interval > 0 ? 0.0 : 1e300;
+  FlowStats stats;
+  auto sample = [&] {
+    stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
+    std::vector<double> row = {solver.time(), solver.last_step().dt, stats.kinetic_energy,
+                               solver.last_step().density_deviation};
+    for (int d = 0; d < D; ++d) row.push_back(stats.mean[d]);
+    for (int d = 0; d < D; ++d) row.push_back(stats.superficial[d]);
+    series.row(row, to_string(solver.last_step().limiter));
+  };
+  auto last_progress = Clock::now();
+  std::string status = "completed", diagnosis;
+  int exit_code = 0;
+  try {
+    while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps)) {
+      if (solver.time() >= next_sample * (1 - 1e-12)) {
+        sample();
+        next_sample += sample_dt;
+      }
+      if (solver.time() >= next_snapshot * (1 - 1e-12)) {
+        snapshots.write(snapshot(solver));
+        next_snapshot += s.snapshot_interval;
+      }
+      solver.step(std::min({next_sample, next_snapshot, s.t_end}) - solver.time());
+      if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
+        last_progress = Clock::now();
+        const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
+        const double frac = solver.time() / s.t_end;
+        std::fprintf(stderr,
+                     "\r%5.1f%% step %ld t=%.4g s dt=%.2e s (%s) <u>=%.3e m/s KE=%.3e J drho=%.1e %.2e p-steps/s "
+                     "ETA %.0f s  ",
+                     100 * frac, solver.steps(), solver.time(), solver.last_step().dt,
+                     to_string(solver.last_step().limiter), stats.mean[D - 1], stats.kinetic_energy,
+                     solver.last_step().density_deviation, double(solver.particles().n) * solver.steps() / wall,
+                     wall * (1 - frac) / std::max(frac, 1e-9));
+      }
+    }
+    sample();
+    if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
+  } catch (const InstabilityError& e) {
+    status = "unstable";
+    diagnosis = e.what();
+    exit_code = 3;
+    snapshots.write(snapshot(solver));  // the failing state, for ParaView
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  series.close();
+  const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  const double throughput = double(solver.particles().n) * solver.steps() / wall;
+  const Permeability k = permeability<D>(s, stats, solver.fluid_count());
+
+  std::ostringstream j;
+  j.precision(10);
+  j << "{\n  \"status\": " << json_string(status) << ",\n";
+  if (!diagnosis.empty()) j << "  \"diagnosis\": " << json_string(diagnosis) << ",\n";
+  j << "  \"poresph_version\": \"" << POREPH_VERSION << "\",\n  \"kokkos_version\": \"" << compat::version_string()
+    << "\",\n  \"backend\": " << json_string(backend_description()) << ",\n  \"scene\": {\n"
+    << "    \"file\": " << json_string(opt.scene_file) << ", \"name\": " << json_string(s.name)
+    << ", \"dimension\": " << D << ",\n    \"cell_size_m\": [" << s.box[0] << ", " << s.box[1]
+    << (D == 3 ? ", " + std::to_string(s.box[2]) : std::string()) << "], \"spacing_m\": " << s.dx
+    << ",\n    \"density_kg_per_m3\": " << s.rho0 << ", \"viscosity_Pa_s\": " << s.mu
+    << ", \"sound_speed_m_per_s\": " << s.c << ",\n    \"body_force_m_per_s2\": [" << s.body_force[0] << ", "
+    << s.body_force[1] << ", " << s.body_force[2] << "],\n    \"kernel\": \"" << to_string(s.kernel)
+    << "\", \"h_over_dx\": " << s.h_ratio << ", \"wall_model\": \"" << to_string(s.wall) << "\", \"viscosity\": \""
+    << to_string(s.viscosity) << "\",\n    \"cfl\": " << s.cfl << ", \"viscous_number\": " << solver.viscous_number()
+    << ", \"force_number\": " << s.force_number << ", \"density_bound\": " << s.density_bound
+    << ", \"end_time_s\": " << s.t_end << "\n  },\n"
+    << "  \"particles\": {\"fluid\": " << solver.fluid_count() << ", \"solid\": " << solver.solid_count()
+    << "},\n  \"steps\": " << solver.steps() << ", \"simulated_time_s\": " << solver.time()
+    << ", \"wall_time_s\": " << wall << ", \"particle_steps_per_s\": " << throughput
+    << ", \"neighbour_rebuilds\": " << solver.rebuilds()
+    << ",\n  \"final\": {\"kinetic_energy_J\": " << stats.kinetic_energy
+    << ", \"max_density_deviation\": " << solver.last_step().density_deviation << ", \"mean_velocity_m_per_s\": ["
+    << stats.mean[0] << ", " << stats.mean[1] << ", " << stats.mean[2] << "], \"superficial_velocity_m_per_s\": ["
+    << stats.superficial[0] << ", " << stats.superficial[1] << ", " << stats.superficial[2] << "]}";
+  if (k.available) {
+    j << ",\n  \"permeability\": {\"k_darcy_m2\": " << k.k_darcy << ", \"k_interstitial_m2\": " << k.k_interstitial
+      << ", \"solid_fraction\": " << k.solid_fraction << ", \"porosity_nominal\": " << k.porosity_nominal
+      << ", \"porosity_discrete\": " << k.porosity_discrete << ", \"reynolds\": " << k.reynolds;
+    if (k.reference.k > 0)
+      j << ", \"reference_m2\": " << k.reference.k << ", \"reference_source\": " << json_string(k.reference.source)
+        << ", \"relative_error\": " << k.k_darcy / k.reference.k - 1;
+    j << "}";
+  }
+  j << "\n}\n";
+  out.write_atomic("result.json", j.str());
+
+  std::printf("poresph %s: %s on %s\n", s.name.c_str(), status.c_str(), backend_description().c_str());
+  std::printf("  particles: %d fluid, %d solid; %ld steps to t = %.4g s in %.2f s wall (%.3g particle-steps/s)\n",
+              solver.fluid_count(), solver.solid_count(), solver.steps(), solver.time(), wall, throughput);
+  std::printf("  final: kinetic energy %.4g J, max density deviation %.2e\n", stats.kinetic_energy,
+              solver.last_step().density_deviation);
+  if (k.available) {
+    std::printf(
+        "  permeability (Darcy, superficial velocity): k = %.4g m^2 = %.4g darcy; interstitial variant %.4g m^2\n",
+        k.k_darcy, k.k_darcy / 9.869233e-13, k.k_interstitial);
+    if (k.reference.k > 0)
+      std::printf("  reference at solid fraction %.4f: %.4g m^2 (%s): error %+.2f %% at %.2f s run time\n",
+                  k.solid_fraction, k.reference.k, k.reference.source.c_str(), 100 * (k.k_darcy / k.reference.k - 1),
+                  wall);
+  }
+  if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
+  std::printf("  output: %s\n", out.path().c_str());
+  return exit_code;
+}
+
+template <int D>
+int run_dim(const Scene& s, const RunOptions& o) {
+  switch (s.kernel) {
+    case KernelType::CubicSpline:
+      return run<D, CubicSpline<D>>(s, o);
+    case KernelType::WendlandC2:
+      return run<D, WendlandC2<D>>(s, o);
+    case KernelType::Quintic:
+      return run<D, Quintic<D>>(s, o);
+  }
+  return 1;
+}
+
+}  // namespace
+
+int run_scene(const Scene& s, const RunOptions& o) { return s.dim == 2 ? run_dim<2>(s, o) : run_dim<3>(s, o); }
+
+}  // namespace poresph

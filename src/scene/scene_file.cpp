@@ -1,0 +1,469 @@
+#include "scene/scene_file.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "solver/geometry.hpp"
+
+namespace poresph {
+
+namespace {
+
+// The schema: every key a scene file may hold. The parser reads only keys
+// listed here and the reference in cases/README.md is printed from it.
+struct Key {
+  const char* path;  // "table.key"; "grain[].key" for arrays of tables
+  const char* type;
+  const char* unit;
+  const char* fallback;
+  const char* doc;
+};
+
+const std::vector<Key>& schema() {
+  static const std::vector<Key> keys = {
+      {"scene.name", "string", "", "file name", "Name used in output and reports."},
+      {"scene.dimension", "integer", "", "required", "2 (circles in a square cell) or 3 (spheres in a box)."},
+      {"cell.size", "array of numbers", "m", "", "Side lengths of the periodic cell, one per dimension."},
+      {"cell.solid_fraction", "number", "", "",
+       "Instead of cell.size: a square/cubic cell around the single grain with this solid fraction "
+       "(at most pi/4 = 0.785 in 2D, pi/6 = 0.5236 in 3D)."},
+      {"grain[].diameter", "number", "m", "required", "Diameter of a circular (2D) or spherical (3D) grain."},
+      {"grain[].centre", "array of numbers", "m", "cell centre", "Centre of the grain."},
+      {"wall[].axis", "string", "", "required", "Normal of a solid slab: x, y or z."},
+      {"wall[].from", "number", "m", "required", "Slab start along its axis (0 <= from < to <= cell side)."},
+      {"wall[].to", "number", "m", "required", "Slab end along its axis."},
+      {"wall[].velocity", "array of numbers", "m/s", "0", "Prescribed tangential velocity of the slab (Couette)."},
+      {"resolution.spacing", "number", "m", "", "Particle spacing dx; the cell sides must be whole multiples."},
+      {"resolution.per_diameter", "integer", "", "",
+       "Instead of spacing: particles per grain diameter (dx = diameter / value)."},
+      {"fluid.density", "number", "kg/m^3", "1000", "Reference density rho0."},
+      {"fluid.viscosity", "number", "Pa s", "1", "Dynamic viscosity mu."},
+      {"fluid.sound_speed", "number", "m/s", "10", "Artificial sound speed c at rho0 (Tait P0 = rho0 c^2 / 7)."},
+      {"fluid.max_velocity", "number", "m/s", "", "Instead of sound_speed: c = 10 * max_velocity (the paper's rule)."},
+      {"fluid.initial", "string", "", "rest", "Initial fluid velocity: rest or taylor_green (2D vortex)."},
+      {"fluid.initial_amplitude", "number", "m/s", "0", "Amplitude U0 of the taylor_green initial field."},
+      {"forcing.body_force", "array of numbers", "m/s^2", "0", "Body force per unit mass on the fluid."},
+      {"numerics.kernel", "string", "", "wendland_c2", "Smoothing kernel: wendland_c2, cubic_spline or quintic."},
+      {"numerics.h_over_dx", "number", "", "1.3", "Smoothing length over particle spacing."},
+      {"numerics.wall_model", "string", "", "dummy",
+       "dummy (Adami et al. 2012 extrapolated pressure, mirrored velocity) or paper (repulsive force + no-slip "
+       "shear)."},
+      {"numerics.viscosity", "string", "", "morris", "Viscous term: morris (Morris 1997) or cleary (paper eq 6)."},
+      {"numerics.viscous_constant", "number", "", "lattice",
+       "Cleary's xi (or Morris' factor); omitted: calibrated on the particle lattice."},
+      {"numerics.eta2_over_h2", "number", "", "0.01", "Regularisation eta^2 / h^2 of the viscous term."},
+      {"numerics.repulsion_strength", "number", "m^2/s^2", "c^2", "Strength D of the paper wall model's repulsion."},
+      {"numerics.cfl", "number", "", "0.25", "Acoustic time-step factor: dt <= cfl h / (c + |v|max)."},
+      {"numerics.viscous_number", "number", "", "0.125 (morris), 0.0417 (cleary)",
+       "Viscous time-step factor: dt <= viscous_number h^2 / nu."},
+      {"numerics.force_number", "number", "", "0.25", "Force time-step factor: dt <= force_number sqrt(h / |a|max)."},
+      {"numerics.density_bound", "number", "", "0.05", "Stop the run when max |rho / rho0 - 1| exceeds it."},
+      {"numerics.skin", "number", "", "0.1", "Neighbour-list skin as a fraction of the support radius."},
+      {"numerics.reorder", "boolean", "", "true", "Sort particles by cell at each neighbour rebuild."},
+      {"numerics.traversal", "string", "", "team", "Pair-loop policy: team (a team per cell) or range."},
+      {"run.end_time", "number", "s", "required", "Simulated time to run."},
+      {"run.max_steps", "integer", "", "0 (none)", "Stop after this many steps."},
+      {"run.guard_interval", "integer", "", "20", "Steps between checks for fluid particles inside solids."},
+      {"output.sample_interval", "number", "s", "end_time / 200", "Interval of the time-series rows."},
+      {"output.snapshot_interval", "number", "s", "0 (none)", "Interval of HDF5 particle snapshots."},
+  };
+  return keys;
+}
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date/time";
+  }
+}
+
+class Reader {
+ public:
+  Reader(std::string origin) : origin_(std::move(origin)) {}
+  [[noreturn]] void error(const std::string& key, const std::string& what) const {
+    throw SceneError(origin_ + ": key '" + key + "': " + what);
+  }
+
+  // The node at `key` of `table` (key is the schema path; label what to print).
+  const toml::node* find(const toml::table& table, const std::string& name, const std::string& label) {
+    used_.insert(label);
+    return table.get(name);
+  }
+  double number(const toml::node* n, const std::string& label) const {
+    if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) {
+      if (!std::isfinite(*v)) error(label, "expected a finite number, got " + std::to_string(*v));
+      return *v;
+    }
+    error(label, "expected a number, got " + type_name(*n));
+  }
+  long integer(const toml::node* n, const std::string& label) const {
+    if (!n->is_integer()) error(label, "expected an integer, got " + type_name(*n));
+    return n->value<long>().value();
+  }
+  bool boolean(const toml::node* n, const std::string& label) const {
+    if (!n->is_boolean()) error(label, "expected true or false, got " + type_name(*n));
+    return n->value<bool>().value();
+  }
+  std::string string(const toml::node* n, const std::string& label) const {
+    if (!n->is_string()) error(label, "expected a string, got " + type_name(*n));
+    return n->value<std::string>().value();
+  }
+  std::array<double, 3> vector(const toml::node* n, const std::string& label, int dim) const {
+    const auto* arr = n->as_array();
+    if (!arr || static_cast<int>(arr->size()) != dim)
+      error(label, "expected an array of " + std::to_string(dim) + " numbers, got " +
+                       (arr ? std::to_string(arr->size()) + " entries" : type_name(*n)));
+    std::array<double, 3> out{0, 0, 0};
+    for (int d = 0; d < dim; ++d) out[d] = number(arr->get(d), label + "[" + std::to_string(d) + "]");
+    return out;
+  }
+  template <class T>
+  T choice(const toml::node* n, const std::string& label, const std::map<std::string, T>& options) const {
+    const std::string s = string(n, label);
+    const auto it = options.find(s);
+    if (it != options.end()) return it->second;
+    std::string list;
+    for (const auto& [name, value] : options) list += (list.empty() ? "" : ", ") + name;
+    error(label, "expected one of " + list + ", got '" + s + "'");
+  }
+
+  // Rejects every key of the file that the parser did not read.
+  void check_unknown(const toml::table& root) const {
+    std::set<std::string> known;
+    for (const auto& k : schema()) known.insert(k.path);
+    for (const auto& [table_name, node] : root) {
+      const std::string t(table_name.str());
+      auto check_table = [&](const toml::table& tbl, const std::string& prefix, const std::string& shown) {
+        for (const auto& [key, value] : tbl) {
+          const std::string path = prefix + "." + std::string(key.str());
+          if (!known.count(path)) error(shown + "." + std::string(key.str()), "unknown key" + suggestion(path));
+          (void)value;
+        }
+      };
+      if (const auto* tbl = node.as_table()) {
+        check_table(*tbl, t, t);
+      } else if (const auto* arr = node.as_array(); arr && arr->is_array_of_tables()) {
+        for (std::size_t i = 0; i < arr->size(); ++i)
+          check_table(*arr->get(i)->as_table(), t + "[]", t + "[" + std::to_string(i) + "]");
+      } else {
+        error(t, "unknown top-level key (expected a [table])");
+      }
+      if (!known_table(t)) error(t, "unknown table" + suggestion(t));
+    }
+  }
+
+ private:
+  static bool known_table(const std::string& t) {
+    for (const auto& k : schema()) {
+      const std::string p = k.path;
+      if (p.substr(0, p.find_first_of(".[")) == t) return true;
+    }
+    return false;
+  }
+  // The closest schema key (edit distance <= 2 on the full path), if any.
+  static std::string suggestion(const std::string& path) {
+    std::string best;
+    std::size_t best_distance = 3;
+    for (const auto& k : schema()) {
+      const std::string p = k.path;
+      std::vector<std::size_t> row(p.size() + 1);
+      for (std::size_t j = 0; j <= p.size(); ++j) row[j] = j;
+      for (std::size_t i = 1; i <= path.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= p.size(); ++j) {
+          const std::size_t up = row[j];
+          row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (path[i - 1] != p[j - 1])});
+          diag = up;
+        }
+      }
+      if (row[p.size()] < best_distance) best_distance = row[p.size()], best = p;
+    }
+    return best.empty() ? "" : " (did you mean '" + best + "'?)";
+  }
+  std::string origin_;
+  std::set<std::string> used_;
+};
+
+// "a.b=value" -> sets root.a.b to the TOML value (a bare word becomes a string).
+void apply_override(toml::table& root, const std::string& assignment, const std::string& origin) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw SceneError(origin + ": --set '" + assignment + "': expected key=value");
+  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  const auto dot = key.find('.');
+  if (dot == std::string::npos || key.find('.', dot + 1) != std::string::npos)
+    throw SceneError(origin + ": --set '" + key + "': expected table.key");
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};
+  }
+  const std::string table = key.substr(0, dot), name = key.substr(dot + 1);
+  if (!root.contains(table)) root.insert(table, toml::table{});
+  auto* tbl = root.get(table)->as_table();
+  if (!tbl) throw SceneError(origin + ": --set '" + key + "': '" + table + "' is not a table");
+  tbl->insert_or_assign(name, *parsed.get("v"));
+}
+
+}  // namespace
+
+const char* to_string(KernelType k) {
+  return k == KernelType::CubicSpline ? "cubic_spline" : k == KernelType::WendlandC2 ? "wendland_c2" : "quintic";
+}
+const char* to_string(WallModel w) { return w == WallModel::Dummy ? "dummy" : "paper"; }
+const char* to_string(ViscosityForm v) { return v == ViscosityForm::Morris ? "morris" : "cleary"; }
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << path << ":" << e.source().begin.line << ": malformed TOML: " << e.description();
+    throw SceneError(msg.str());
+  }
+  for (const auto& o : overrides) apply_override(root, o, path);
+
+  Reader r(path);
+  r.check_unknown(root);
+  static const toml::table empty;
+  auto table = [&](const char* name) -> const toml::table& {
+    const auto* n = root.get(name);
+    if (!n) return empty;
+    if (const auto* t = n->as_table()) return *t;
+    r.error(name, "expected a table");
+  };
+  auto get = [&](const char* tname, const char* key) {
+    return r.find(table(tname), key, std::string(tname) + "." + key);
+  };
+
+  Scene s;
+  std::string stem = path.substr(path.find_last_of('/') + 1);
+  s.name = stem.substr(0, stem.rfind('.'));
+  if (auto n = get("scene", "name")) s.name = r.string(n, "scene.name");
+  const auto* dim = get("scene", "dimension");
+  if (!dim) r.error("scene.dimension", "missing (expected 2 or 3)");
+  s.dim = static_cast<int>(r.integer(dim, "scene.dimension"));
+  if (s.dim != 2 && s.dim != 3) r.error("scene.dimension", "expected 2 or 3, got " + std::to_string(s.dim));
+
+  auto positive = [&](const toml::node* n, const std::string& label) {
+    const double v = r.number(n, label);
+    if (!(v > 0)) r.error(label, "expected a positive value, got " + std::to_string(v));
+    return v;
+  };
+
+  // Grains first: the cell may be sized from the grain.
+  std::vector<std::pair<SolidSpec, bool>> grains;  // spec, centre given
+  if (const auto* g = root.get("grain")) {
+    const auto* arr = g->as_array();
+    if (!arr || !arr->is_array_of_tables()) r.error("grain", "expected [[grain]] tables");
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      const auto& t = *arr->get(i)->as_table();
+      const std::string label = "grain[" + std::to_string(i) + "]";
+      SolidSpec spec;
+      spec.kind = SolidSpec::Sphere;
+      const auto* d = r.find(t, "diameter", label + ".diameter");
+      if (!d) r.error(label + ".diameter", "missing (expected the grain diameter in m)");
+      spec.diameter = positive(d, label + ".diameter");
+      const auto* c = r.find(t, "centre", label + ".centre");
+      if (c) spec.centre = r.vector(c, label + ".centre", s.dim);
+      grains.emplace_back(spec, c != nullptr);
+    }
+  }
+  const auto* size = get("cell", "size");
+  const auto* fraction = get("cell", "solid_fraction");
+  if (size && fraction) r.error("cell.solid_fraction", "give either cell.size or cell.solid_fraction, not both");
+  if (size) {
+    s.box = r.vector(size, "cell.size", s.dim);
+    for (int d = 0; d < s.dim; ++d)
+      if (!(s.box[d] > 0)) r.error("cell.size", "expected positive side lengths");
+  } else if (fraction) {
+    const double c = r.number(fraction, "cell.solid_fraction");
+    const double c_max = s.dim == 3 ? M_PI / 6 : M_PI / 4;
+    if (grains.size() != 1) r.error("cell.solid_fraction", "needs exactly one [[grain]]");
+    if (!(c > 0) || c > c_max + 1e-12)
+      r.error("cell.solid_fraction", "expected a value in (0, " + std::to_string(c_max) +
+                                         "] (grains touching at the maximum), got " + std::to_string(c));
+    const double D = grains[0].first.diameter;
+    const double side = s.dim == 3 ? D * std::cbrt(M_PI / (6 * c)) : D * std::sqrt(M_PI / (4 * c));
+    s.box = {side, side, s.dim == 3 ? side : 0.0};
+  } else {
+    r.error("cell.size", "missing (give cell.size or cell.solid_fraction)");
+  }
+  for (auto& [spec, centred] : grains) {
+    if (!centred)
+      for (int d = 0; d < s.dim; ++d) spec.centre[d] = 0.5 * s.box[d];
+    s.solids.push_back(spec);
+  }
+
+  if (const auto* w = root.get("wall")) {
+    const auto* arr = w->as_array();
+    if (!arr || !arr->is_array_of_tables()) r.error("wall", "expected [[wall]] tables");
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      const auto& t = *arr->get(i)->as_table();
+      const std::string label = "wall[" + std::to_string(i) + "]";
+      SolidSpec spec;
+      spec.kind = SolidSpec::Slab;
+      const auto* axis = r.find(t, "axis", label + ".axis");
+      const auto* from = r.find(t, "from", label + ".from");
+      const auto* to = r.find(t, "to", label + ".to");
+      if (!axis || !from || !to) r.error(label, "needs axis, from and to");
+      std::map<std::string, int> axes{{"x", 0}, {"y", 1}};
+      if (s.dim == 3) axes["z"] = 2;
+      spec.axis = r.choice(axis, label + ".axis", axes);
+      spec.lo = r.number(from, label + ".from");
+      spec.hi = r.number(to, label + ".to");
+      if (!(0 <= spec.lo && spec.lo < spec.hi && spec.hi <= s.box[spec.axis] * (1 + 1e-12)))
+        r.error(label + ".to", "expected 0 <= from < to <= cell side " + std::to_string(s.box[spec.axis]) + " m");
+      if (const auto* v = r.find(t, "velocity", label + ".velocity"))
+        spec.velocity = r.vector(v, label + ".velocity", s.dim);
+      s.solids.push_back(spec);
+    }
+  }
+
+  const auto* spacing = get("resolution", "spacing");
+  const auto* per = get("resolution", "per_diameter");
+  if (spacing && per) r.error("resolution.per_diameter", "give either spacing or per_diameter, not both");
+  if (spacing) {
+    s.dx = positive(spacing, "resolution.spacing");
+  } else if (per) {
+    const long k = r.integer(per, "resolution.per_diameter");
+    if (grains.empty()) r.error("resolution.per_diameter", "needs a [[grain]]");
+    if (k < 2) r.error("resolution.per_diameter", "expected at least 2, got " + std::to_string(k));
+    s.dx = grains[0].first.diameter / k;
+    // Round the cell to whole spacings when it was derived from a solid fraction.
+    if (fraction)
+      for (int d = 0; d < s.dim; ++d) s.box[d] = std::round(s.box[d] / s.dx) * s.dx;
+    for (auto& g : s.solids)
+      if (g.kind == SolidSpec::Sphere && grains.size() == 1 && !grains[0].second)
+        for (int d = 0; d < s.dim; ++d) g.centre[d] = 0.5 * s.box[d];
+  } else {
+    r.error("resolution.spacing", "missing (give resolution.spacing or resolution.per_diameter)");
+  }
+
+  if (auto n = get("fluid", "density")) s.rho0 = positive(n, "fluid.density");
+  if (auto n = get("fluid", "viscosity")) s.mu = positive(n, "fluid.viscosity");
+  const auto* c = get("fluid", "sound_speed");
+  const auto* vmax = get("fluid", "max_velocity");
+  if (c && vmax) r.error("fluid.max_velocity", "give either sound_speed or max_velocity, not both");
+  if (c) s.c = positive(c, "fluid.sound_speed");
+  if (vmax) s.c = 10.0 * positive(vmax, "fluid.max_velocity");
+  if (auto n = get("fluid", "initial"))
+    s.initial = r.choice(n, "fluid.initial",
+                         std::map<std::string, std::string>{{"rest", "rest"}, {"taylor_green", "taylor_green"}});
+  if (auto n = get("fluid", "initial_amplitude")) s.initial_amplitude = r.number(n, "fluid.initial_amplitude");
+  if (s.initial == "taylor_green" && s.dim != 2) r.error("fluid.initial", "taylor_green needs scene.dimension = 2");
+  if (auto n = get("forcing", "body_force")) s.body_force = r.vector(n, "forcing.body_force", s.dim);
+
+  if (auto n = get("numerics", "kernel"))
+    s.kernel = r.choice(n, "numerics.kernel",
+                        std::map<std::string, KernelType>{{"cubic_spline", KernelType::CubicSpline},
+                                                          {"wendland_c2", KernelType::WendlandC2},
+                                                          {"quintic", KernelType::Quintic}});
+  if (auto n = get("numerics", "h_over_dx")) s.h_ratio = positive(n, "numerics.h_over_dx");
+  if (auto n = get("numerics", "wall_model"))
+    s.wall = r.choice(n, "numerics.wall_model",
+                      std::map<std::string, WallModel>{{"dummy", WallModel::Dummy}, {"paper", WallModel::Paper}});
+  if (auto n = get("numerics", "viscosity"))
+    s.viscosity = r.choice(
+        n, "numerics.viscosity",
+        std::map<std::string, ViscosityForm>{{"morris", ViscosityForm::Morris}, {"cleary", ViscosityForm::Cleary}});
+  if (auto n = get("numerics", "viscous_constant")) s.xi = positive(n, "numerics.viscous_constant");
+  if (auto n = get("numerics", "eta2_over_h2")) s.eta2_ratio = positive(n, "numerics.eta2_over_h2");
+  if (auto n = get("numerics", "repulsion_strength")) s.lj_strength = positive(n, "numerics.repulsion_strength");
+  if (auto n = get("numerics", "cfl")) s.cfl = positive(n, "numerics.cfl");
+  if (auto n = get("numerics", "viscous_number")) s.visc_number = positive(n, "numerics.viscous_number");
+  if (auto n = get("numerics", "force_number")) s.force_number = positive(n, "numerics.force_number");
+  if (auto n = get("numerics", "density_bound")) s.density_bound = positive(n, "numerics.density_bound");
+  if (auto n = get("numerics", "skin")) {
+    s.skin_ratio = r.number(n, "numerics.skin");
+    if (s.skin_ratio < 0) r.error("numerics.skin", "expected a value >= 0");
+  }
+  if (auto n = get("numerics", "reorder")) s.reorder = r.boolean(n, "numerics.reorder");
+  if (auto n = get("numerics", "traversal"))
+    s.traversal = r.choice(n, "numerics.traversal",
+                           std::map<std::string, Traversal>{{"team", Traversal::Team}, {"range", Traversal::Range}});
+
+  const auto* end = get("run", "end_time");
+  if (!end) r.error("run.end_time", "missing (expected the simulated time in s)");
+  s.t_end = positive(end, "run.end_time");
+  if (auto n = get("run", "max_steps")) s.max_steps = r.integer(n, "run.max_steps");
+  if (auto n = get("run", "guard_interval")) s.guard_interval = static_cast<int>(r.integer(n, "run.guard_interval"));
+  if (auto n = get("output", "sample_interval")) s.sample_interval = positive(n, "output.sample_interval");
+  if (auto n = get("output", "snapshot_interval")) s.snapshot_interval = positive(n, "output.snapshot_interval");
+
+  validate_scene(s, path);
+  return s;
+}
+
+void validate_scene(const Scene& s, const std::string& origin) {
+  auto error = [&](const std::string& key, const std::string& what) {
+    throw SceneError(origin + ": key '" + key + "': " + what);
+  };
+  const double support = (s.kernel == KernelType::Quintic ? 3.0 : 2.0) * s.h_ratio * s.dx;
+  for (int d = 0; d < s.dim; ++d) {
+    const double cells = s.box[d] / s.dx;
+    if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+      error("resolution.spacing", "cell side " + std::to_string(s.box[d]) + " m is not a whole number of spacings " +
+                                      std::to_string(s.dx) + " m");
+    if (!(2 * support < s.box[d]))
+      error("resolution.spacing", "the kernel support " + std::to_string(support) +
+                                      " m must be below half the cell side " + std::to_string(s.box[d]) + " m");
+  }
+  for (std::size_t i = 0; i < s.solids.size(); ++i) {
+    const auto& g = s.solids[i];
+    if (g.kind == SolidSpec::Sphere) {
+      const std::string label = "grain[" + std::to_string(i) + "]";
+      for (int d = 0; d < s.dim; ++d) {
+        if (g.diameter > s.box[d] * (1 + 1e-9))
+          error(label + ".diameter", "grain of " + std::to_string(g.diameter) + " m is wider than the cell side " +
+                                         std::to_string(s.box[d]) + " m");
+        const double gap = s.box[d] - g.diameter;
+        if (gap > 1e-9 * s.box[d] && gap < s.dx)
+          error("resolution.spacing", "the gap of " + std::to_string(gap) + " m between " + label +
+                                          " and its periodic image holds no fluid particle at spacing " +
+                                          std::to_string(s.dx) + " m");
+      }
+    } else if (s.wall == WallModel::Dummy && g.hi - g.lo < support * (1 - 1e-9)) {
+      error("wall[" + std::to_string(i) + "].to", "slab thickness " + std::to_string(g.hi - g.lo) +
+                                                      " m is below the kernel support " + std::to_string(support) +
+                                                      " m that dummy walls need");
+    }
+  }
+  if (s.initial == "taylor_green" && s.dim != 2) error("fluid.initial", "taylor_green needs dimension 2");
+  int fluid = 0;
+  try {
+    fluid = s.dim == 2 ? build_lattice<2>(s).fluid : build_lattice<3>(s).fluid;
+  } catch (const std::invalid_argument& e) {
+    error("resolution.spacing", e.what());
+  }
+  if (fluid == 0) error("resolution.spacing", "the scene holds no fluid particle");
+}
+
+std::string scene_key_reference() {
+  std::ostringstream out;
+  out << "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& k : schema())
+    out << "| `" << k.path << "` | " << k.type << " | " << k.unit << " | " << k.fallback << " | " << k.doc << " |\n";
+  return out.str();
+}
+
+}  // namespace poresph

@@ -1,0 +1,32 @@
+#pragma once
+// Scene files (TOML): parsing with full validation, command-line overrides,
+// and the key reference generated from the same schema the parser uses.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace poresph {
+
+// A rejected scene: what() is one line naming the file, the key and what was expected.
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parses and validates `path`, applying each "key=value" override first
+// (value in TOML syntax; a bare word is taken as a string).
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The reference of every key, as a Markdown table (cases/README.md holds it).
+std::string scene_key_reference();
+
+// Checks the physical and geometric consistency of a scene; throws SceneError
+// naming `origin` (the file) and the offending key.
+void validate_scene(const Scene& scene, const std::string& origin);
+
+const char* to_string(KernelType k);
+const char* to_string(WallModel w);
+const char* to_string(ViscosityForm v);
+
+}  // namespace poresph

@@ -1,0 +1,45 @@
+"""Reads a run's output back with real clients (h5py, an XML parser, csv,
+json) and checks it against itself: usage check_output.py RUN_DIR."""
+import csv
+import json
+import sys
+import xml.etree.ElementTree as ET
+
+import h5py
+import numpy as np
+
+run = sys.argv[1]
+result = json.load(open(f"{run}/result.json"))
+n = result["particles"]["fluid"] + result["particles"]["solid"]
+xdmf = ET.parse(f"{run}/snapshots.xmf").getroot()
+grids = xdmf.findall(".//Grid[@GridType='Uniform']")
+assert len(grids) >= 2, f"expected at least two snapshots, got {len(grids)}"
+last = grids[-1]
+geometry = last.find("Geometry/DataItem").text.strip()
+file, dataset = geometry.split(":")
+assert last.find("Topology").get("NumberOfElements") == str(n)
+with h5py.File(f"{run}/{file}", "r") as h5:
+    x = h5[dataset.lstrip("/")][...]
+    v = h5["velocity"][...]
+    rho = h5["density"][...]
+    kind = h5["type"][...]
+    t = h5.attrs["time"]
+    step = h5.attrs["step"]
+assert x.shape == (n, 3), x.shape
+assert abs(float(last.find("Time").get("Value")) - t) < 1e-9
+assert step == result["steps"], (step, result["steps"])
+assert abs(t - result["simulated_time_s"]) < 1e-12
+size = result["scene"]["cell_size_m"]
+assert np.all(x[:, 0] >= 0) and np.all(x[:, 0] < size[0]) and np.all(x[:, 1] < size[1])
+fluid = kind == 0
+assert fluid.sum() == result["particles"]["fluid"]
+mass = result["scene"]["density_kg_per_m3"] * result["scene"]["spacing_m"] ** result["scene"]["dimension"]
+ke = 0.5 * mass * (v[fluid] ** 2).sum()
+assert abs(ke / result["final"]["kinetic_energy_J"] - 1) < 1e-9, (ke, result["final"]["kinetic_energy_J"])
+dev = np.abs(rho[fluid] / result["scene"]["density_kg_per_m3"] - 1).max()
+assert abs(dev - result["final"]["max_density_deviation"]) < 1e-12
+mean_u = v[fluid, 1].mean()
+assert abs(mean_u - result["final"]["mean_velocity_m_per_s"][1]) < 1e-12 * max(1, abs(mean_u))
+rows = list(csv.DictReader(open(f"{run}/timeseries.csv")))
+assert abs(float(rows[-1]["kinetic_energy_J"]) / ke - 1) < 1e-8
+print(f"read back {len(grids)} snapshots of {n} particles: kinetic energy {ke:.6g} J, mean u_y {mean_u:.4g} m/s")

@@ -57,3 +57,5 @@ add_test(NAME ${POREPH_BACKEND}.cli.bad_malformed
          COMMAND ${CLI_DIR}/expect.sh 2 "malformed.toml:1: malformed TOML" ${POREPH_EXE} check ${CLI_DIR}/bad/malformed.toml)
 add_test(NAME ${POREPH_BACKEND}.cli.unwritable
          COMMAND ${CLI_DIR}/expect.sh 2 "/proc/poresph: cannot create output directory" ${POREPH_EXE} run ${CLI_DIR}/bad/base.toml -o /proc/poresph)
+add_test(NAME ${POREPH_BACKEND}.cli.key_reference
+         COMMAND ${CLI_DIR}/key_reference.sh ${POREPH_EXE} ${PROJECT_SOURCE_DIR}/cases/README.md)

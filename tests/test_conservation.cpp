@@ -64,6 +64,24 @@ TEST(Conservation, RestStaysAtRest) {
   }
 }
 
+// A scene without solids carries no solid particles and launches no wall
+// kernel; adding one grain brings the wall kernel in, once per force pass.
+TEST(LeaveOut, GrainFreeSceneLaunchesNoWallKernel) {
+  Scene s = periodic_fluid();
+  Solver<2, WendlandC2<2>> free(s);
+  for (int k = 0; k < 10; ++k) free.step();
+  EXPECT_EQ(free.solid_count(), 0);
+  EXPECT_EQ(free.wall_kernel_launches(), 0);
+  SolidSpec grain;
+  grain.diameter = 4 * s.dx;
+  grain.centre = {0.5 * s.box[0], 0.5 * s.box[1], 0};
+  s.solids = {grain};
+  Solver<2, WendlandC2<2>> with_grain(s);
+  for (int k = 0; k < 10; ++k) with_grain.step();
+  EXPECT_GT(with_grain.solid_count(), 0);
+  EXPECT_EQ(with_grain.wall_kernel_launches(), 11);  // the initial evaluation and one per step
+}
+
 #if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
 namespace poresph {
 template class Solver<2, WendlandC2<2>, Kokkos::Serial>;

@@ -296,12 +296,14 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     for (int d = 0; d < s.dim; ++d)
       if (!(s.box[d] > 0)) r.error("cell.size", "expected positive side lengths");
   } else if (fraction) {
-    const double c = r.number(fraction, "cell.solid_fraction");
+    double c = r.number(fraction, "cell.solid_fraction");
     const double c_max = s.dim == 3 ? M_PI / 6 : M_PI / 4;
     if (grains.size() != 1) r.error("cell.solid_fraction", "needs exactly one [[grain]]");
-    if (!(c > 0) || c > c_max + 1e-12)
+    // Values rounded to four digits (the paper's 0.5236) mean touching grains.
+    if (!(c > 0) || c > c_max * (1 + 1e-4))
       r.error("cell.solid_fraction", "expected a value in (0, " + std::to_string(c_max) +
                                          "] (grains touching at the maximum), got " + std::to_string(c));
+    c = std::min(c, c_max);
     const double D = grains[0].first.diameter;
     const double side = s.dim == 3 ? D * std::cbrt(M_PI / (6 * c)) : D * std::sqrt(M_PI / (4 * c));
     s.box = {side, side, s.dim == 3 ? side : 0.0};

@@ -8,6 +8,7 @@ add_executable(poresph_tests
   test_flows.cpp
   test_kernels.cpp
   test_conservation.cpp
+  test_references.cpp
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)

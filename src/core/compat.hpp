@@ -40,16 +40,6 @@ KOKKOS_INLINE_FUNCTION constexpr T max(T a, T b) {
 }
 constexpr double pi = 3.14159265358979323846;
 
-// View::HostMirror is deprecated from 5.0; host_mirror_type is equivalent from
-// 4.5 and may be missing before.
-#if KOKKOS_VERSION >= 40500
-template <class V>
-using host_mirror_t = typename V::host_mirror_type;
-#else
-template <class V>
-using host_mirror_t = typename V::HostMirror;
-#endif
-
 // Initialisation with pass-through of Kokkos' own command-line arguments
 // (InitializationSettings appeared in 3.7; argc/argv works everywhere).
 inline void initialize(int& argc, char* argv[]) { Kokkos::initialize(argc, argv); }
@@ -58,16 +48,6 @@ inline void initialize(int& argc, char* argv[]) { Kokkos::initialize(argc, argv)
 inline std::string version_string() {
   const int v = KOKKOS_VERSION;
   return std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." + std::to_string(v % 100);
-}
-
-template <class ExecSpace>
-void fence(const ExecSpace& space, const char* what) {
-#if KOKKOS_VERSION >= 30600
-  space.fence(what);
-#else
-  (void)what;
-  space.fence();
-#endif
 }
 
 }  // namespace compat

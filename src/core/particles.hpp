@@ -50,11 +50,6 @@ struct Particles {
     id = decltype(id)(alloc("id"), n);
   }
 
-  // Bytes of state per particle (what a run holds beyond the neighbour list).
-  static constexpr std::size_t bytes_per_particle() {
-    return (4 * D + 4) * sizeof(double) + sizeof(std::uint8_t) + sizeof(int);
-  }
-
   // Applies old -> new order new_field(i) = old_field(perm(i)) to every field.
   template <class ExecSpace, class PermView>
   void permute(const ExecSpace& space, const PermView& perm) {

@@ -52,18 +52,25 @@ TEST(Couette, Dummy2D) {
   }
 }
 
-TEST(TaylorGreen, DecayRate2D) {
-  // Periodic L x L box, u = -U e^{bt} cos(2 pi x/L) sin(2 pi y/L), b = -8 pi^2 nu / L^2.
+namespace {
+
+// Relative error of the measured kinetic-energy decay rate of the 2D
+// Taylor-Green vortex: periodic L x L box, u = -U e^{bt} cos(2 pi x/L)
+// sin(2 pi y/L), b = -8 pi^2 nu / L^2, 40 x 40 particles, Re = 1.
+double taylor_green_error(const char* label, ViscosityForm form, double h_ratio, double xi) {
   Scene s;
   s.dim = 2;
   const int n = 40;
-  const double L = 1e-3, nu = 1e-6, U = 1e-3;  // Re = U L / nu = 1
+  const double L = 1e-3, nu = 1e-6, U = 1e-3;
   s.dx = L / n;
   s.box = {L, L, 0};
   s.mu = nu * s.rho0;
   s.c = 10 * U;
   s.initial = "taylor_green";
   s.initial_amplitude = U;
+  s.viscosity = form;
+  s.h_ratio = h_ratio;
+  s.xi = xi;
   Solver<2, WendlandC2<2>> solver(s);
   auto energy = [&] {
     auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().v);
@@ -75,7 +82,22 @@ TEST(TaylorGreen, DecayRate2D) {
   const double e0 = energy();
   run_until(solver, 1.0 / -b);
   const double rate = 0.5 * std::log(energy() / e0) / solver.time();
-  std::printf("[taylor-green 2D] decay rate %.3f 1/s, exact %.3f 1/s: error %.2f %% (%ld steps)\n", rate, b,
-              100 * (rate / b - 1), solver.steps());
-  EXPECT_NEAR(rate / b, 1.0, 0.05);
+  std::printf("[taylor-green 2D %s, h/dx %.1f] decay rate %.3f 1/s, exact %.3f 1/s: error %+.2f %% (%ld steps)\n",
+              label, h_ratio, rate, b, 100 * (rate / b - 1), solver.steps());
+  return rate / b - 1;
+}
+
+}  // namespace
+
+TEST(TaylorGreen, DecayRate2D) {
+  EXPECT_LT(std::abs(taylor_green_error("morris, lattice constant", ViscosityForm::Morris, 1.3, 0.0)), 0.05);
+}
+
+// The paper's Cleary form: anisotropic on a lattice at h = 1.3 dx, whichever
+// constant is used; accurate with xi = d + 2 once the kernel spans more
+// particles (h = 2 dx). The printed errors are the README's numbers.
+TEST(TaylorGreen, ClearyForm2D) {
+  EXPECT_GT(std::abs(taylor_green_error("cleary, xi = 4", ViscosityForm::Cleary, 1.3, 4.0)), 0.05);
+  EXPECT_GT(std::abs(taylor_green_error("cleary, lattice constant", ViscosityForm::Cleary, 1.3, 0.0)), 0.05);
+  EXPECT_LT(std::abs(taylor_green_error("cleary, xi = 4", ViscosityForm::Cleary, 2.0, 4.0)), 0.02);
 }

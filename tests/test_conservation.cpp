@@ -2,6 +2,8 @@
 // rest stays rest (with and without walls), and Serial vs OpenMP agreement.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "flows.hpp"
 #include "solver/solver_impl.hpp"
 
@@ -49,8 +51,13 @@ TEST(Conservation, MomentumEqualsBodyForceImpulse) {
     std::printf("[conservation] momentum %c: relative deviation from body-force impulse %.1e\n", "xy"[d], residual);
     EXPECT_LT(residual, 1e-10);
   }
-  // Mass is carried by particles of fixed mass: none may be lost or created.
-  EXPECT_EQ(solver.particles().n, solver.fluid_count());
+  // Mass is carried by particles of fixed mass: after all the reordering,
+  // every particle created is still there exactly once.
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().id);
+  std::vector<int> seen(solver.particles().n, 0);
+  for (int i = 0; i < solver.particles().n; ++i) ++seen.at(id(i));
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), solver.particles().n);
+  EXPECT_GT(solver.rebuilds(), 1);
 }
 
 TEST(Conservation, RestStaysAtRest) {

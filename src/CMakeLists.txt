@@ -2,6 +2,7 @@ string(TOUPPER "${POREPH_BACKEND}" _backend)
 
 add_library(poresph_lib
   analysis/references.cpp
+  analysis/steady_state.cpp
   io/output.cpp
   scene/scene_file.cpp
   solver/solver.cpp

@@ -9,6 +9,7 @@ add_executable(poresph_tests
   test_kernels.cpp
   test_conservation.cpp
   test_references.cpp
+  test_steady_state.cpp
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)

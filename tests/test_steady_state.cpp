@@ -1,0 +1,42 @@
+// Steady-state detection and the exponential extrapolation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "analysis/steady_state.hpp"
+
+using namespace poresph;
+
+TEST(SteadyState, FitRecoversExponentialApproach) {
+  std::vector<double> t, u;
+  for (int i = 1; i <= 40; ++i) t.push_back(0.01 * i), u.push_back(0.1 - 0.07 * std::exp(-t.back() / 0.05));
+  const ExponentialFit f = fit_exponential(t, u);
+  ASSERT_TRUE(f.valid);
+  EXPECT_NEAR(f.u_inf, 0.1, 1e-4);
+  EXPECT_NEAR(f.tau, 0.05, 0.002);
+  EXPECT_NEAR(f.amplitude, 0.07, 0.005);
+}
+
+TEST(SteadyState, FitStopsEarlierThanPlainAtEqualError) {
+  // u approaches 0.1 with tau = 0.05 s under 0.3 % ripple; tolerance 0.5 %.
+  std::mt19937 gen(3);
+  std::normal_distribution<double> ripple(0.0, 3e-4);
+  SteadyState plain(5e-3, 0.05), fitted(5e-3, 0.05);
+  double t_plain = -1, t_fit = -1, est_plain = 0, est_fit = 0;
+  for (int i = 0; i <= 2000 && (t_plain < 0 || t_fit < 0); ++i) {
+    const double t = 0.002 * i, u = 0.1 - 0.08 * std::exp(-t / 0.05) + ripple(gen);
+    plain.add(t, u);
+    fitted.add(t, u);
+    if (t_plain < 0 && plain.plain_converged()) t_plain = t, est_plain = plain.window_mean();
+    if (t_fit < 0 && i % 5 == 0 && fitted.refit().valid && fitted.fit_converged()) t_fit = t, est_fit = fitted.fit().u_inf;
+  }
+  std::printf("[steady state] plain: stop at t = %.3f s, estimate error %+.2f %%; fit: stop at t = %.3f s, error %+.2f %%\n",
+              t_plain, 100 * (est_plain / 0.1 - 1), t_fit, 100 * (est_fit / 0.1 - 1));
+  ASSERT_GT(t_plain, 0);
+  ASSERT_GT(t_fit, 0);
+  EXPECT_LT(t_fit, t_plain);
+  EXPECT_LT(std::abs(est_fit / 0.1 - 1), 0.01);
+  EXPECT_LT(std::abs(est_plain / 0.1 - 1), 0.01);
+}

@@ -14,6 +14,6 @@ target_compile_definitions(poresph_lib PUBLIC POREPH_BACKEND_${_backend} POREPH_
 target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus HDF5::HDF5)
 target_compile_options(poresph_lib PRIVATE -Wall -Wextra)
 
-add_executable(poresph app/main.cpp app/run.cpp)
+add_executable(poresph app/main.cpp app/run.cpp app/workflows.cpp)
 target_link_libraries(poresph PRIVATE poresph::poresph CLI11::CLI11)
 target_compile_options(poresph PRIVATE -Wall -Wextra)

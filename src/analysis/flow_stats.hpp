@@ -44,4 +44,23 @@ FlowStats measure_flow(const ExecSpace& space, const Particles<D, Mem>& p, doubl
   return s;
 }
 
+// Mean velocity component `axis` of the fluid particles in the slab
+// |x_axis - position| < thickness / 2 (minimum image): the paper's plane average.
+template <int D, class ExecSpace, class Mem>
+double plane_velocity(const ExecSpace& space, const Particles<D, Mem>& p, double box_length, int axis, double position,
+                      double thickness) {
+  double sum = 0.0;
+  int count = 0;
+  Kokkos::parallel_reduce(
+      "poresph::plane_velocity", Kokkos::RangePolicy<ExecSpace>(space, 0, p.n),
+      KOKKOS_LAMBDA(const int i, double& s, int& n) {
+        if (p.type(i) != Fluid) return;
+        double d = p.x(i, axis) - position;
+        d -= box_length * compat::floor(d / box_length + 0.5);
+        if (compat::fabs(d) < 0.5 * thickness) s += p.v(i, axis), ++n;
+      },
+      sum, count);
+  return count ? sum / count : 0.0;
+}
+
 }  // namespace poresph

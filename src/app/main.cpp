@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/run.hpp"
+#include "app/workflows.hpp"
 #include "core/config.hpp"
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
@@ -25,6 +26,21 @@ int main(int argc, char* argv[]) {
   run->add_flag("-q,--quiet", opt.quiet, "No progress line");
   run->allow_extras();
 
+  std::vector<double> forces{0.61, 1.23, 2.45, 4.9, 9.8};
+  auto* perm = app.add_subcommand("permeability", "Darcy fit: run a case at several body forces, fit U_s against F");
+  perm->add_option("case", opt.scene_file, "Scene file (TOML)")->required();
+  perm->add_option("--forces", forces, "Body-force magnitudes [m/s^2] (default the paper's)")->delimiter(',');
+  std::vector<int> resolutions{8, 12, 16, 24};
+  auto* conv = app.add_subcommand("convergence", "Resolution study: error against run time");
+  conv->add_option("case", opt.scene_file, "Scene file (TOML) with one [[grain]]")->required();
+  conv->add_option("--per-diameter", resolutions, "Particles per grain diameter")->delimiter(',');
+  for (auto* sub : {perm, conv}) {
+    sub->add_option("-o,--output", opt.output, "Output directory (default: runs/<scene name>-<command>)");
+    sub->add_option("--set", overrides, "Override a scene key (repeatable)");
+    sub->add_flag("--overwrite", opt.overwrite, "Replace the files of an existing output directory");
+    sub->allow_extras();
+  }
+
   auto* keys = app.add_subcommand("keys", "Print the reference of every scene-file key (Markdown)");
   auto* check = app.add_subcommand("check", "Validate a scene file and exit");
   std::string check_file;
@@ -44,11 +60,17 @@ int main(int argc, char* argv[]) {
       std::printf("%s: valid (%dD, spacing %g m)\n", file.c_str(), scene.dim, scene.dx);
       return 0;
     }
-    if (opt.output.empty()) opt.output = "runs/" + scene.name;
+    if (opt.output.empty())
+      opt.output = "runs/" + scene.name + (*perm ? "-permeability" : *conv ? "-convergence" : "");
     poresph::compat::initialize(argc, argv);
     int status = 0;
     try {
-      status = poresph::run_scene(scene, opt);
+      if (*perm)
+        status = poresph::darcy_fit(scene, forces, opt);
+      else if (*conv)
+        status = poresph::resolution_study(scene, resolutions, opt);
+      else
+        status = poresph::run_scene(scene, opt).exit_code;
     } catch (...) {
       Kokkos::finalize();
       throw;

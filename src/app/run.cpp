@@ -9,6 +9,7 @@
 
 #include "analysis/flow_stats.hpp"
 #include "analysis/references.hpp"
+#include "analysis/steady_state.hpp"
 #include "core/config.hpp"
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
@@ -109,38 +110,83 @@ Permeability permeability(const Scene& s, const FlowStats& f, int nfluid) {
 }
 
 template <int D, class Kernel>
-int run(const Scene& s, const RunOptions& opt) {
+RunResult run(const Scene& s, const RunOptions& opt) {
   OutputDir out(opt.output, opt.overwrite);
   const auto wall_start = Clock::now();
   Solver<D, Kernel> solver(s);
   const double cell_volume = solver.box().volume();
   const bool progress = !opt.quiet && isatty(STDERR_FILENO);
+
+  // The forcing axis (largest body-force component) and the paper's two
+  // planes: through the first grain's centre and one spacing below it.
+  int axis = 0;
+  double g = 0.0;
+  for (int d = 0; d < D; ++d) {
+    g += s.body_force[d] * s.body_force[d];
+    if (std::abs(s.body_force[d]) > std::abs(s.body_force[axis])) axis = d;
+  }
+  g = std::sqrt(g);
+  const SolidSpec* grain = nullptr;
+  for (const auto& sp : s.solids)
+    if (sp.kind == SolidSpec::Sphere && !grain) grain = &sp;
+  const bool planes = grain && g > 0;
+  const double downstream = s.body_force[axis] < 0 ? -1.0 : 1.0;
+  const double plane_centre = planes ? grain->centre[axis] : 0.0;
+  const double plane_below = planes ? plane_centre + downstream * (0.5 * grain->diameter + s.dx) : 0.0;
+
   std::vector<std::string> columns = {"time_s", "dt_s", "kinetic_energy_J", "max_density_deviation"};
   const char* axes = "xyz";
   for (int d = 0; d < D; ++d) columns.push_back(std::string("mean_u") + axes[d] + "_m_per_s");
   for (int d = 0; d < D; ++d) columns.push_back(std::string("superficial_u") + axes[d] + "_m_per_s");
+  if (planes) {
+    columns.push_back(std::string("plane_centre_u") + axes[axis] + "_m_per_s");
+    columns.push_back(std::string("plane_below_u") + axes[axis] + "_m_per_s");
+  }
   columns.push_back("dt_limiter");
   CsvWriter series(out, "timeseries.csv", columns);
   SnapshotSeries snapshots(out);
   const double sample_dt = s.sample_interval > 0 ? s.sample_interval : s.t_end / 200;
   double next_sample = 0.0, next_snapshot = s.snapshot_interval > 0 ? 0.0 : 1e300;
+  const double window = s.steady_window > 0 ? s.steady_window : s.t_end / 20;
+  SteadyState steady(s.steady_tolerance, window);
   FlowStats stats;
+  auto along = [&](const std::array<double, 3>& v) {
+    double u = 0.0;
+    for (int d = 0; d < D; ++d) u += v[d] * s.body_force[d] / g;
+    return u;
+  };
   auto sample = [&] {
     stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
     std::vector<double> row = {solver.time(), solver.last_step().dt, stats.kinetic_energy,
                                solver.last_step().density_deviation};
     for (int d = 0; d < D; ++d) row.push_back(stats.mean[d]);
     for (int d = 0; d < D; ++d) row.push_back(stats.superficial[d]);
+    if (planes)
+      for (double x : {plane_centre, plane_below})
+        row.push_back(plane_velocity<D>(solver.space(), solver.particles(), s.box[axis], axis, x, s.dx));
     series.row(row, to_string(solver.last_step().limiter));
+    if (g > 0) steady.add(solver.time(), along(stats.superficial));
+  };
+  // Whether the run may stop: steady to the tolerance by the chosen method.
+  long samples = 0;
+  auto is_steady = [&] {
+    if (s.steady_tolerance <= 0 || g == 0) return false;
+    if (s.steady_method == "plain") return steady.plain_converged();
+    return ++samples % 5 == 0 && steady.refit().valid && steady.fit_converged();
   };
   auto last_progress = Clock::now();
-  std::string status = "completed", diagnosis;
-  int exit_code = 0;
+  RunResult result;
+  result.status = "completed";
+  std::string diagnosis;
   try {
     while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps)) {
       if (solver.time() >= next_sample * (1 - 1e-12)) {
         sample();
         next_sample += sample_dt;
+        if (is_steady()) {
+          result.status = "steady";
+          break;
+        }
       }
       if (solver.time() >= next_snapshot * (1 - 1e-12)) {
         snapshots.write(snapshot(solver));
@@ -152,31 +198,49 @@ int run(const Scene& s, const RunOptions& opt) {
         const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
         const double frac = solver.time() / s.t_end;
         std::fprintf(stderr,
-                     "\r%5.1f%% step %ld t=%.4g s dt=%.2e s (%s) <u>=%.3e m/s KE=%.3e J drho=%.1e %.2e p-steps/s "
+                     "\r%5.1f%% step %ld t=%.4g s dt=%.2e s (%s) U_s=%.3e m/s KE=%.3e J drho=%.1e %.2e p-steps/s "
                      "ETA %.0f s  ",
                      100 * frac, solver.steps(), solver.time(), solver.last_step().dt,
-                     to_string(solver.last_step().limiter), stats.mean[D - 1], stats.kinetic_energy,
-                     solver.last_step().density_deviation, double(solver.particles().n) * solver.steps() / wall,
-                     wall * (1 - frac) / std::max(frac, 1e-9));
+                     to_string(solver.last_step().limiter), g > 0 ? along(stats.superficial) : 0.0,
+                     stats.kinetic_energy, solver.last_step().density_deviation,
+                     double(solver.particles().n) * solver.steps() / wall, wall * (1 - frac) / std::max(frac, 1e-9));
       }
     }
-    sample();
+    if (result.status != "steady") sample();
     if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
   } catch (const InstabilityError& e) {
-    status = "unstable";
+    result.status = "unstable";
     diagnosis = e.what();
-    exit_code = 3;
+    result.exit_code = 3;
     snapshots.write(snapshot(solver));  // the failing state, for ParaView
   }
   if (progress) std::fprintf(stderr, "\n");
   series.close();
-  const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  const double throughput = double(solver.particles().n) * solver.steps() / wall;
+  result.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.steps = solver.steps();
+  result.simulated_time = solver.time();
+  result.particles = solver.particles().n;
+  result.fluid = solver.fluid_count();
+  const double throughput = double(result.particles) * result.steps / result.wall_time;
   const Permeability k = permeability<D>(s, stats, solver.fluid_count());
+  // The steady value: the fit's extrapolation, else the last window's mean.
+  const bool fitted =
+      s.steady_tolerance > 0 && s.steady_method == "fit" && steady.fit().valid && result.status == "steady";
+  if (g > 0) {
+    result.body_force = g;
+    result.superficial = fitted                   ? steady.fit().u_inf
+                         : s.steady_tolerance > 0 ? steady.window_mean()
+                                                  : along(stats.superficial);
+    result.interstitial = along(stats.mean);
+    result.k = s.mu * result.superficial / (s.rho0 * g);
+    result.reynolds = k.reynolds;
+    result.reference = k.reference.k;
+    result.reference_source = k.reference.source;
+  }
 
   std::ostringstream j;
   j.precision(10);
-  j << "{\n  \"status\": " << json_string(status) << ",\n";
+  j << "{\n  \"status\": " << json_string(result.status) << ",\n";
   if (!diagnosis.empty()) j << "  \"diagnosis\": " << json_string(diagnosis) << ",\n";
   j << "  \"poresph_version\": \"" << POREPH_VERSION << "\",\n  \"kokkos_version\": \"" << compat::version_string()
     << "\",\n  \"backend\": " << json_string(backend_description()) << ",\n  \"scene\": {\n"
@@ -189,48 +253,55 @@ int run(const Scene& s, const RunOptions& opt) {
     << "\", \"h_over_dx\": " << s.h_ratio << ", \"wall_model\": \"" << to_string(s.wall) << "\", \"viscosity\": \""
     << to_string(s.viscosity) << "\",\n    \"cfl\": " << s.cfl << ", \"viscous_number\": " << solver.viscous_number()
     << ", \"force_number\": " << s.force_number << ", \"density_bound\": " << s.density_bound
-    << ", \"end_time_s\": " << s.t_end << "\n  },\n"
+    << ", \"end_time_s\": " << s.t_end << ", \"steady_tolerance\": " << s.steady_tolerance
+    << ", \"steady_window_s\": " << window << ", \"steady_method\": " << json_string(s.steady_method) << "\n  },\n"
     << "  \"particles\": {\"fluid\": " << solver.fluid_count() << ", \"solid\": " << solver.solid_count()
-    << "},\n  \"steps\": " << solver.steps() << ", \"simulated_time_s\": " << solver.time()
-    << ", \"wall_time_s\": " << wall << ", \"particle_steps_per_s\": " << throughput
+    << "},\n  \"steps\": " << result.steps << ", \"simulated_time_s\": " << result.simulated_time
+    << ", \"wall_time_s\": " << result.wall_time << ", \"particle_steps_per_s\": " << throughput
     << ", \"neighbour_rebuilds\": " << solver.rebuilds()
     << ",\n  \"final\": {\"kinetic_energy_J\": " << stats.kinetic_energy
     << ", \"max_density_deviation\": " << solver.last_step().density_deviation << ", \"mean_velocity_m_per_s\": ["
     << stats.mean[0] << ", " << stats.mean[1] << ", " << stats.mean[2] << "], \"superficial_velocity_m_per_s\": ["
     << stats.superficial[0] << ", " << stats.superficial[1] << ", " << stats.superficial[2] << "]}";
+  if (steady.fit().valid)
+    j << ",\n  \"steady_fit\": {\"u_inf_m_per_s\": " << steady.fit().u_inf
+      << ", \"sigma_m_per_s\": " << steady.fit().sigma << ", \"tau_s\": " << steady.fit().tau << "}";
   if (k.available) {
-    j << ",\n  \"permeability\": {\"k_darcy_m2\": " << k.k_darcy << ", \"k_interstitial_m2\": " << k.k_interstitial
-      << ", \"solid_fraction\": " << k.solid_fraction << ", \"porosity_nominal\": " << k.porosity_nominal
-      << ", \"porosity_discrete\": " << k.porosity_discrete << ", \"reynolds\": " << k.reynolds;
+    j << ",\n  \"permeability\": {\"k_darcy_m2\": " << result.k << ", \"k_interstitial_m2\": " << k.k_interstitial
+      << ", \"superficial_velocity_m_per_s\": " << result.superficial << ", \"solid_fraction\": " << k.solid_fraction
+      << ", \"porosity_nominal\": " << k.porosity_nominal << ", \"porosity_discrete\": " << k.porosity_discrete
+      << ", \"reynolds\": " << k.reynolds;
     if (k.reference.k > 0)
       j << ", \"reference_m2\": " << k.reference.k << ", \"reference_source\": " << json_string(k.reference.source)
-        << ", \"relative_error\": " << k.k_darcy / k.reference.k - 1;
+        << ", \"relative_error\": " << result.k / k.reference.k - 1;
     j << "}";
   }
   j << "\n}\n";
   out.write_atomic("result.json", j.str());
 
-  std::printf("poresph %s: %s on %s\n", s.name.c_str(), status.c_str(), backend_description().c_str());
+  std::printf("poresph %s: %s on %s\n", s.name.c_str(), result.status.c_str(), backend_description().c_str());
   std::printf("  particles: %d fluid, %d solid; %ld steps to t = %.4g s in %.2f s wall (%.3g particle-steps/s)\n",
-              solver.fluid_count(), solver.solid_count(), solver.steps(), solver.time(), wall, throughput);
+              solver.fluid_count(), solver.solid_count(), result.steps, result.simulated_time, result.wall_time,
+              throughput);
   std::printf("  final: kinetic energy %.4g J, max density deviation %.2e\n", stats.kinetic_energy,
               solver.last_step().density_deviation);
   if (k.available) {
     std::printf(
-        "  permeability (Darcy, superficial velocity): k = %.4g m^2 = %.4g darcy; interstitial variant %.4g m^2\n",
-        k.k_darcy, k.k_darcy / 9.869233e-13, k.k_interstitial);
+        "  permeability (Darcy, superficial velocity %.4g m/s): k = %.4g m^2 = %.4g darcy; interstitial variant "
+        "%.4g m^2\n",
+        result.superficial, result.k, result.k / 9.869233e-13, k.k_interstitial);
     if (k.reference.k > 0)
       std::printf("  reference at solid fraction %.4f: %.4g m^2 (%s): error %+.2f %% at %.2f s run time\n",
-                  k.solid_fraction, k.reference.k, k.reference.source.c_str(), 100 * (k.k_darcy / k.reference.k - 1),
-                  wall);
+                  k.solid_fraction, k.reference.k, k.reference.source.c_str(), 100 * (result.k / k.reference.k - 1),
+                  result.wall_time);
   }
   if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
   std::printf("  output: %s\n", out.path().c_str());
-  return exit_code;
+  return result;
 }
 
 template <int D>
-int run_dim(const Scene& s, const RunOptions& o) {
+RunResult run_dim(const Scene& s, const RunOptions& o) {
   switch (s.kernel) {
     case KernelType::CubicSpline:
       return run<D, CubicSpline<D>>(s, o);
@@ -239,11 +310,11 @@ int run_dim(const Scene& s, const RunOptions& o) {
     case KernelType::Quintic:
       return run<D, Quintic<D>>(s, o);
   }
-  return 1;
+  return {};
 }
 
 }  // namespace
 
-int run_scene(const Scene& s, const RunOptions& o) { return s.dim == 2 ? run_dim<2>(s, o) : run_dim<3>(s, o); }
+RunResult run_scene(const Scene& s, const RunOptions& o) { return s.dim == 2 ? run_dim<2>(s, o) : run_dim<3>(s, o); }
 
 }  // namespace poresph

@@ -12,8 +12,25 @@ struct RunOptions {
   bool quiet = false;
 };
 
-// Runs a scene to its end time, writing output; returns the exit status
-// (0 done, 3 stopped unstable). Throws SceneError/OutputError on bad input.
-int run_scene(const Scene& scene, const RunOptions& options);
+// What a finished run measured (along the body force where one is set).
+struct RunResult {
+  int exit_code = 0;   // 0 completed, 3 stopped unstable
+  std::string status;  // completed, steady, unstable
+  long steps = 0;
+  double simulated_time = 0.0;  // [s]
+  double wall_time = 0.0;       // [s]
+  int particles = 0, fluid = 0;
+  double body_force = 0.0;    // |F_b| [m/s^2]
+  double superficial = 0.0;   // U_s along F_b [m/s] (steady estimate when stopped at steady state)
+  double interstitial = 0.0;  // mean fluid velocity along F_b [m/s]
+  double reynolds = 0.0;      // rho |u| D / mu with the interstitial velocity and grain diameter
+  double k = 0.0;             // mu U_s / (rho0 |F_b|) [m^2]
+  double reference = 0.0;     // exact k at this solid fraction [m^2] (0: none)
+  std::string reference_source;
+};
+
+// Runs a scene to its end time or steady state, writing output; throws
+// SceneError/OutputError on bad input.
+RunResult run_scene(const Scene& scene, const RunOptions& options);
 
 }  // namespace poresph

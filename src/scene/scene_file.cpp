@@ -68,6 +68,12 @@ const std::vector<Key>& schema() {
       {"numerics.traversal", "string", "", "team", "Pair-loop policy: team (a team per cell) or range."},
       {"run.end_time", "number", "s", "required", "Simulated time to run."},
       {"run.max_steps", "integer", "", "0 (none)", "Stop after this many steps."},
+      {"run.steady_tolerance", "number", "", "0 (off)",
+       "Stop when the superficial velocity along the forcing is steady to this relative tolerance."},
+      {"run.steady_window", "number", "s", "end_time / 20", "Averaging window of the steady-state test."},
+      {"run.steady_method", "string", "", "fit",
+       "fit (stop when the extrapolated u_inf of u = u_inf - A exp(-t/tau) has converged) or plain (two "
+       "consecutive window means agree)."},
       {"run.guard_interval", "integer", "", "20", "Steps between checks for fluid particles inside solids."},
       {"output.sample_interval", "number", "s", "end_time / 200", "Interval of the time-series rows."},
       {"output.snapshot_interval", "number", "s", "0 (none)", "Interval of HDF5 particle snapshots."},
@@ -220,6 +226,12 @@ void apply_override(toml::table& root, const std::string& assignment, const std:
   if (!root.contains(table)) root.insert(table, toml::table{});
   auto* tbl = root.get(table)->as_table();
   if (!tbl) throw SceneError(origin + ": --set '" + key + "': '" + table + "' is not a table");
+  // Setting one of two alternative keys replaces the other one of the file.
+  static const std::map<std::string, std::string> alternative = {
+      {"resolution.spacing", "per_diameter"}, {"resolution.per_diameter", "spacing"},
+      {"cell.size", "solid_fraction"},        {"cell.solid_fraction", "size"},
+      {"fluid.sound_speed", "max_velocity"},  {"fluid.max_velocity", "sound_speed"}};
+  if (const auto it = alternative.find(key); it != alternative.end()) tbl->erase(it->second);
   tbl->insert_or_assign(name, *parsed.get("v"));
 }
 
@@ -409,6 +421,11 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   s.t_end = positive(end, "run.end_time");
   if (auto n = get("run", "max_steps")) s.max_steps = r.integer(n, "run.max_steps");
   if (auto n = get("run", "guard_interval")) s.guard_interval = static_cast<int>(r.integer(n, "run.guard_interval"));
+  if (auto n = get("run", "steady_tolerance")) s.steady_tolerance = positive(n, "run.steady_tolerance");
+  if (auto n = get("run", "steady_window")) s.steady_window = positive(n, "run.steady_window");
+  if (auto n = get("run", "steady_method"))
+    s.steady_method =
+        r.choice(n, "run.steady_method", std::map<std::string, std::string>{{"fit", "fit"}, {"plain", "plain"}});
   if (auto n = get("output", "sample_interval")) s.sample_interval = positive(n, "output.sample_interval");
   if (auto n = get("output", "snapshot_interval")) s.snapshot_interval = positive(n, "output.snapshot_interval");
 

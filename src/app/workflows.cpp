@@ -1,0 +1,114 @@
+#include "app/workflows.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "io/output.hpp"
+#include "scene/scene_file.hpp"
+
+namespace poresph {
+
+namespace {
+
+// The workflows need steady values: without a tolerance in the scene, 1 %.
+Scene with_steady_stop(Scene s) {
+  if (s.steady_tolerance <= 0) s.steady_tolerance = 0.01;
+  return s;
+}
+
+RunOptions sub_run(const RunOptions& o, const std::string& name) {
+  RunOptions r = o;
+  r.output = o.output + "/" + name;
+  r.quiet = true;
+  return r;
+}
+
+}  // namespace
+
+int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOptions& opt) {
+  OutputDir out(opt.output, opt.overwrite);
+  double g = 0.0;
+  for (double f : base.body_force) g += f * f;
+  g = std::sqrt(g);
+  if (g == 0) throw SceneError(opt.scene_file + ": key 'forcing.body_force': the Darcy fit needs a forcing direction");
+  std::vector<RunResult> runs;
+  for (double f : forces) {
+    Scene s = with_steady_stop(base);
+    for (double& c : s.body_force) c *= f / g;
+    char name[64];
+    std::snprintf(name, sizeof name, "F_%g", f);
+    runs.push_back(run_scene(s, sub_run(opt, name)));
+    if (runs.back().exit_code != 0) return runs.back().exit_code;
+  }
+  // Least squares through the origin: U_s = slope * F.
+  const int n = static_cast<int>(runs.size());
+  Eigen::VectorXd F(n), U(n);
+  for (int i = 0; i < n; ++i) F(i) = runs[i].body_force, U(i) = runs[i].superficial;
+  const double slope = F.dot(U) / F.dot(F);
+  const double residual = (U - slope * F).norm() / U.norm();
+  const double k = base.mu * slope / base.rho0;
+  bool nonlinear = false;
+  CsvWriter csv(out, "darcy.csv",
+                {"body_force_m_per_s2", "superficial_velocity_m_per_s", "fit_m_per_s", "reynolds", "k_single_m2",
+                 "steps", "wall_time_s"});
+  std::printf("\nDarcy fit of %s (%d forces):\n  %12s %14s %12s %9s %12s\n", base.name.c_str(), n, "F [m/s^2]",
+              "U_s [m/s]", "deviation", "Re", "wall [s]");
+  for (int i = 0; i < n; ++i) {
+    const double dev = U(i) / (slope * F(i)) - 1;
+    nonlinear |= std::abs(dev) > 0.02 || runs[i].reynolds > 1.0;
+    std::printf("  %12.4g %14.6g %+11.2f%% %9.3g %12.2f\n", F(i), U(i), 100 * dev, runs[i].reynolds,
+                runs[i].wall_time);
+    csv.row({F(i), U(i), slope * F(i), runs[i].reynolds, runs[i].k, double(runs[i].steps), runs[i].wall_time});
+  }
+  csv.close();
+  std::printf("  slope %.6g s, k = %.6g m^2 = %.6g darcy, relative residual %.2e\n", slope, k, k / 9.869233e-13,
+              residual);
+  if (runs[0].reference > 0)
+    std::printf("  reference %.6g m^2 (%s): error %+.2f %%\n", runs[0].reference, runs[0].reference_source.c_str(),
+                100 * (k / runs[0].reference - 1));
+  if (nonlinear)
+    std::printf("  warning: the points leave the linear (Darcy) regime (deviation above 2 %% or Re above 1)\n");
+  std::ostringstream j;
+  j.precision(10);
+  j << "{\"scene\": \"" << base.name << "\", \"slope_s\": " << slope << ", \"k_m2\": " << k
+    << ", \"k_darcy\": " << k / 9.869233e-13 << ", \"relative_residual\": " << residual
+    << ", \"reference_m2\": " << runs[0].reference << ", \"relative_error\": "
+    << (runs[0].reference > 0 ? k / runs[0].reference - 1 : 0.0) << ", \"linear\": " << (nonlinear ? "false" : "true")
+    << "}\n";
+  out.write_atomic("permeability.json", j.str());
+  return 0;
+}
+
+int resolution_study(const Scene& base, const std::vector<int>& per_diameter, const RunOptions& opt) {
+  const SolidSpec* grain = nullptr;
+  for (const auto& s : base.solids)
+    if (s.kind == SolidSpec::Sphere && !grain) grain = &s;
+  if (!grain) throw SceneError(opt.scene_file + ": key 'grain': the resolution study needs a [[grain]]");
+  OutputDir out(opt.output, opt.overwrite);
+  CsvWriter csv(out, "convergence.csv",
+                {"per_diameter", "spacing_m", "particles", "steps", "wall_time_s", "k_m2", "reference_m2",
+                 "relative_error"});
+  std::printf("\nResolution study of %s:\n  %6s %10s %10s %9s %12s %12s %9s\n", base.name.c_str(), "D/dx", "particles",
+              "steps", "wall [s]", "k [m^2]", "reference", "error");
+  for (int n : per_diameter) {
+    Scene s = with_steady_stop(base);
+    s.dx = grain->diameter / n;
+    for (int d = 0; d < s.dim; ++d) s.box[d] = std::round(s.box[d] / s.dx) * s.dx;
+    for (auto& sp : s.solids)
+      if (sp.kind == SolidSpec::Sphere)
+        for (int d = 0; d < s.dim; ++d) sp.centre[d] *= s.box[d] / base.box[d];
+    validate_scene(s, opt.scene_file + " at per_diameter " + std::to_string(n));
+    const RunResult r = run_scene(s, sub_run(opt, "D_over_dx_" + std::to_string(n)));
+    if (r.exit_code != 0) return r.exit_code;
+    const double err = r.reference > 0 ? r.k / r.reference - 1 : 0.0;
+    std::printf("  %6d %10d %10ld %9.1f %12.5g %12.5g %+8.2f%%\n", n, r.particles, r.steps, r.wall_time, r.k,
+                r.reference, 100 * err);
+    csv.row({double(n), s.dx, double(r.particles), double(r.steps), r.wall_time, r.k, r.reference, err});
+  }
+  csv.close();
+  return 0;
+}
+
+}  // namespace poresph

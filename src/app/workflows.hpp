@@ -1,0 +1,19 @@
+#pragma once
+// Multi-run workflows: the Darcy fit over body forces, and the resolution
+// study of error against run time.
+#include <string>
+#include <vector>
+
+#include "app/run.hpp"
+
+namespace poresph {
+
+// Runs `scene` at each body-force magnitude (along its own forcing direction),
+// fits U_s = s F through the origin and reports k = mu s / rho0. Returns the exit status.
+int darcy_fit(const Scene& scene, const std::vector<double>& forces, const RunOptions& options);
+
+// Runs `scene` at each resolution (particles per grain diameter) and tabulates
+// particles, steps, wall time, k and its error against the reference.
+int resolution_study(const Scene& scene, const std::vector<int>& per_diameter, const RunOptions& options);
+
+}  // namespace poresph

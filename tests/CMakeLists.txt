@@ -42,7 +42,7 @@ add_bad_case(negative_spacing "key 'resolution.spacing': expected a positive val
 add_bad_case(non_finite "key 'fluid.viscosity': expected a finite number" --set fluid.viscosity=nan)
 add_bad_case(grain_too_wide "key 'grain\\[0\\].diameter': grain of 0.004000 m is wider than the cell"
              --set "cell.size=[0.003,0.003]")
-add_bad_case(fraction_too_high "key 'cell.solid_fraction': give either cell.size or cell.solid_fraction"
+add_bad_case(fraction_too_high "key 'cell.solid_fraction': expected a value in \\(0, 0.785398\\]"
              --set cell.solid_fraction=0.8)
 add_bad_case(gap_unresolved "key 'resolution.spacing': the gap of .* holds no fluid particle" --set resolution.spacing=0.0003
              --set "cell.size=[0.0042,0.0042]")
@@ -61,3 +61,17 @@ add_test(NAME ${POREPH_BACKEND}.cli.unwritable
          COMMAND ${CLI_DIR}/expect.sh 2 "/proc/poresph: cannot create output directory" ${POREPH_EXE} run ${CLI_DIR}/bad/base.toml -o /proc/poresph)
 add_test(NAME ${POREPH_BACKEND}.cli.key_reference
          COMMAND ${CLI_DIR}/key_reference.sh ${POREPH_EXE} ${PROJECT_SOURCE_DIR}/cases/README.md)
+# The workflows end to end on the smoke case, reduced.
+add_test(NAME ${POREPH_BACKEND}.cli.darcy_fit
+         COMMAND ${POREPH_EXE} permeability ${PROJECT_SOURCE_DIR}/cases/smoke.toml --forces 4.9,9.8
+                 --set run.end_time=0.05 -o ${RUNS}/darcy --overwrite)
+set_tests_properties(${POREPH_BACKEND}.cli.darcy_fit PROPERTIES
+                     PASS_REGULAR_EXPRESSION "k = [0-9.e+-]+ m\\^2 = .* darcy, relative residual")
+add_test(NAME ${POREPH_BACKEND}.cli.convergence
+         COMMAND ${POREPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --per-diameter 6,8
+                 --set run.end_time=0.03 -o ${RUNS}/convergence --overwrite)
+set_tests_properties(${POREPH_BACKEND}.cli.convergence PROPERTIES PASS_REGULAR_EXPRESSION "\n +8 +784 +[0-9]+")
+add_test(NAME ${POREPH_BACKEND}.cli.steady_stop
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.end_time=1.0
+                 --set run.steady_tolerance=0.01 --set run.steady_window=0.02 -o ${RUNS}/steady --overwrite)
+set_tests_properties(${POREPH_BACKEND}.cli.steady_stop PROPERTIES PASS_REGULAR_EXPRESSION "smoke: steady on")

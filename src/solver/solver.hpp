@@ -74,9 +74,13 @@ class Solver {
   // Kernel launches of the wall extrapolation so far (zero without solids).
   long wall_kernel_launches() const { return wall_launches_; }
 
- private:
-  void rebuild_neighbors();
+  // One pass of the pair kernels (wall state, then density and momentum) on
+  // the current state; step() calls it, benchmarks time it alone.
   void evaluate_forces();
+  // Bins (and, when enabled, reorders) the particles.
+  void rebuild_neighbors();
+
+ private:
   void half_drift_and_predict(double dt);
   void finish_step(double dt);
   [[noreturn]] void fail(const std::string& what, int particle) const;

@@ -1,0 +1,139 @@
+// Solver benchmarks on a periodic cell with one grain at solid fraction 0.2
+// (h = 1.3 dx, Wendland C2, dummy walls), about 1e4, 1e5 and 1e6 particles.
+// Arguments: particles per side, traversal (0 team, 1 range), reorder (0/1).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "solver/solver.hpp"
+
+using namespace poresph;
+
+namespace {
+
+Scene bench_scene(int dim, int n, bool range, bool reorder, bool grain = true) {
+  Scene s;
+  s.dim = dim;
+  const double L = 1e-2;
+  s.dx = L / n;
+  s.box = {L, L, dim == 3 ? L : 0.0};
+  if (grain) {
+    SolidSpec g;
+    g.diameter = dim == 3 ? L * std::cbrt(6 * 0.2 / M_PI) : L * std::sqrt(4 * 0.2 / M_PI);
+    g.centre = {L / 2, L / 2, dim == 3 ? L / 2 : 0.0};
+    s.solids = {g};
+  }
+  s.body_force = {0, 0, 0};
+  s.body_force[dim - 1] = -9.8;
+  s.traversal = range ? Traversal::Range : Traversal::Team;
+  s.reorder = reorder;
+  s.t_end = 1.0;
+  return s;
+}
+
+template <int D>
+using BenchSolver = Solver<D, WendlandC2<D>>;
+
+// Interacting pairs (ordered, within the support) of the current state.
+template <int D>
+double count_pairs(const BenchSolver<D>& solver) {
+  const auto view = solver.cells().view();
+  const auto p = solver.particles();
+  const auto box = solver.box();
+  const double support2 = solver.model().support2;
+  Kokkos::View<long*, MemorySpace> count("pairs", p.n);
+  for_each_particle(solver.space(), "bench::pairs", solver.cells(), Traversal::Range,
+                    KOKKOS_LAMBDA(const int i, const int c) {
+                      long k = 0;
+                      view.for_each_neighbor(c, [&](const int j) {
+                        if (j != i && norm2(box.separation(load<D>(p.x, i), load<D>(p.x, j))) < support2) ++k;
+                      });
+                      count(i) = k;
+                    });
+  long total = 0;
+  Kokkos::parallel_reduce(
+      "bench::sum", Kokkos::RangePolicy<ExecutionSpace>(0, p.n), KOKKOS_LAMBDA(const int i, long& t) { t += count(i); },
+      total);
+  return double(total);
+}
+
+template <class F>
+void timed(benchmark::State& state, const ExecutionSpace& space, F&& f) {
+  for (auto _ : state) {
+    space.fence();
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    space.fence();
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+}
+
+template <int D>
+void counters(benchmark::State& state, const BenchSolver<D>& solver, double pairs) {
+  const double n = solver.particles().n;
+  state.counters["particles"] = n;
+  state.counters["particle_steps_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["pairs_per_s"] = benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["neighbours_per_particle"] = pairs / n;
+  // Particle state (4 D + 4 doubles, type, id) plus cell-list indices (2 ints).
+  state.counters["bytes_per_particle"] = (4 * D + 4) * 8 + 1 + 4 + 2 * 4;
+  state.counters["threads"] = ExecutionSpace().concurrency();
+}
+
+template <int D>
+void BM_ForceKernel(benchmark::State& state) {
+  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2)));
+  const double pairs = count_pairs(solver);
+  timed(state, solver.space(), [&] { solver.evaluate_forces(); });
+  counters(state, solver, pairs);
+}
+
+template <int D>
+void BM_Binning(benchmark::State& state) {
+  BenchSolver<D> solver(bench_scene(D, state.range(0), false, state.range(2)));
+  timed(state, solver.space(), [&] { solver.rebuild_neighbors(); });
+  counters(state, solver, count_pairs(solver));
+}
+
+template <int D>
+void BM_Step(benchmark::State& state) {
+  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2)));
+  const double pairs = count_pairs(solver);
+  timed(state, solver.space(), [&] { solver.step(); });
+  counters(state, solver, pairs);
+  state.counters["rebuilds"] = solver.rebuilds();
+}
+
+// The same scene without its grain: no wall kernel, no wall branches.
+template <int D>
+void BM_StepGrainFree(benchmark::State& state) {
+  BenchSolver<D> solver(bench_scene(D, state.range(0), false, true, false));
+  const double pairs = count_pairs(solver);
+  timed(state, solver.space(), [&] { solver.step(); });
+  counters(state, solver, pairs);
+}
+
+// Sizes ~1e4, 1e5, 1e6 particles.
+void sizes3(benchmark::internal::Benchmark* b) {
+  for (int n : {22, 46, 100}) b->Args({n, 0, 1});
+  for (int n : {46}) b->Args({n, 1, 1})->Args({n, 0, 0});  // range traversal; unordered
+  b->UseManualTime()->Unit(benchmark::kMillisecond);
+}
+void sizes2(benchmark::internal::Benchmark* b) {
+  for (int n : {100, 316, 1000}) b->Args({n, 0, 1});
+  for (int n : {316}) b->Args({n, 1, 1})->Args({n, 0, 0});
+  b->UseManualTime()->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+BENCHMARK_TEMPLATE(BM_ForceKernel, 3)->Apply(sizes3);
+BENCHMARK_TEMPLATE(BM_ForceKernel, 2)->Apply(sizes2);
+BENCHMARK_TEMPLATE(BM_Binning, 3)->Apply(sizes3);
+BENCHMARK_TEMPLATE(BM_Binning, 2)->Apply(sizes2);
+BENCHMARK_TEMPLATE(BM_Step, 3)->Apply(sizes3);
+BENCHMARK_TEMPLATE(BM_Step, 2)->Apply(sizes2);
+BENCHMARK_TEMPLATE(BM_StepGrainFree, 3)->Args({46, 0, 1})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_StepGrainFree, 2)->Args({316, 0, 1})->UseManualTime()->Unit(benchmark::kMillisecond);

@@ -3,6 +3,7 @@
 # Debian packages, provides Kokkos (built once per machine), builds, and then
 #   run [CASE.toml]  builds the OpenMP configuration and runs a case
 #   test             builds Serial and OpenMP and runs the whole suite on each
+#   throughput       a few seconds of the performance harness (OpenMP): per-step throughput
 # Safe to repeat: nothing is downloaded or rebuilt that is already there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,8 +25,15 @@ case "$mode" in
       ctest --preset "$preset"
     done
     ;;
+  throughput)
+    cmake --preset openmp >/dev/null
+    cmake --build --preset openmp
+    export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
+    ./build/openmp/perf/poresph_bench --benchmark_min_time=0.2 \
+      --benchmark_filter='BM_Step<3>/22/0/1|BM_Step<2>/316/0/1|BM_ForceKernel<3>/46/0/1|BM_ForceKernel<2>/316/0/1'
+    ;;
   *)
-    echo "usage: bash cmake/bootstrap.sh run [CASE.toml] | test" >&2
+    echo "usage: bash cmake/bootstrap.sh run [CASE.toml] | test | throughput" >&2
     exit 2
     ;;
 esac

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Side by side with PySPH on its lattice_cylinders example (Morris et al. 1997
+# lattice of cylinders, 100 x 100 particles, transport-velocity scheme):
+# the same number of steps in one invocation, both on this machine's cores.
+#   usage: perf/pysph_compare.sh [STEPS]   (default 500; run from the repository root)
+# PySPH's time is its own "Run took" (setup and Cython compilation excluded);
+# poresph's is its whole wall time, setup included, so the ratio is conservative.
+set -euo pipefail
+steps=${1:-500}
+threads=$(nproc)
+if ! /usr/bin/python3 -c 'import pysph' 2>/dev/null; then
+  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get install -y -qq --no-install-recommends python3-pysph >/dev/null
+fi
+example=$(/usr/bin/python3 -c 'import pysph.examples.lattice_cylinders as m; print(m.__file__)')
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# First a few steps to compile PySPH's kernels, then the timed run.
+OMP_NUM_THREADS=$threads /usr/bin/python3 "$example" --openmp --max-steps 5 --disable-output -d "$work/warm" >/dev/null 2>&1
+OMP_NUM_THREADS=$threads /usr/bin/python3 "$example" --openmp --max-steps "$steps" --disable-output -d "$work/pysph" >"$work/pysph.log" 2>&1
+pysph_s=$(sed -n 's/^Run took: \([0-9.e+-]*\) secs.*/\1/p' "$work/pysph.log")
+
+build=build/openmp
+[ -x $build/src/poresph ] || { cmake --preset openmp >/dev/null && cmake --build --preset openmp >/dev/null; }
+OMP_PROC_BIND=spread OMP_PLACES=threads $build/src/poresph run cases/lattice-cylinders-pysph.toml \
+  --set run.max_steps="$steps" -o "$work/poresph" --quiet >/dev/null 2>&1
+poresph_s=$(/usr/bin/python3 -c "import json; print(json.load(open('$work/poresph/result.json'))['wall_time_s'])")
+
+/usr/bin/python3 - "$steps" "$pysph_s" "$poresph_s" "$threads" <<'PY'
+import sys
+steps, pysph, poresph, threads = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
+n = 10000  # 100 x 100 lattice: fluid + solid particles in both codes
+print(f"lattice_cylinders, {steps} steps, {n} particles, {threads} OpenMP threads")
+print(f"  PySPH 1.0b1 (TVF, --openmp): {pysph:8.3f} s  {1e3 * pysph / steps:7.2f} ms/step  {n * steps / pysph:.3g} particle-steps/s")
+print(f"  poresph (OpenMP):            {poresph:8.3f} s  {1e3 * poresph / steps:7.2f} ms/step  {n * steps / poresph:.3g} particle-steps/s")
+print(f"  throughput ratio poresph / PySPH: {pysph / poresph:.2f}")
+PY

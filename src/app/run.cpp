@@ -222,11 +222,13 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   result.particles = solver.particles().n;
   result.fluid = solver.fluid_count();
   const double throughput = double(result.particles) * result.steps / result.wall_time;
-  const Permeability k = permeability<D>(s, stats, solver.fluid_count());
+  // An unstable run measured nothing: no permeability is reported for it.
+  const Permeability k =
+      result.exit_code == 0 ? permeability<D>(s, stats, solver.fluid_count()) : Permeability{};
   // The steady value: the fit's extrapolation, else the last window's mean.
   const bool fitted =
       s.steady_tolerance > 0 && s.steady_method == "fit" && steady.fit().valid && result.status == "steady";
-  if (g > 0) {
+  if (g > 0 && result.exit_code == 0) {
     result.body_force = g;
     result.superficial = fitted                   ? steady.fit().u_inf
                          : s.steady_tolerance > 0 ? steady.window_mean()

@@ -2,6 +2,7 @@
 # usage: expect.sh STATUS REGEX COMMAND...  — runs COMMAND, checks its exit
 # status and that its stderr matches REGEX (one line).
 set -u
+export OMP_PROC_BIND=${OMP_PROC_BIND:-false}  # no Kokkos advice on stderr
 want=$1 regex=$2
 shift 2
 err=$("$@" 2>&1 >/dev/null)

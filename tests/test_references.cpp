@@ -43,6 +43,12 @@ TEST(References, CylinderArray) {
   // Drummond & Tahir and the table agree at c = 0.05 (measured 0.04 %).
   const double dt = a * a / (8 * 0.05) * (-std::log(0.05) - 1.476 + 0.1 - 1.774 * 0.0025 + 4.076 * 0.000125);
   EXPECT_NEAR(cylinder_array_permeability(D, 0.05).k / dt, 1.0, 2e-3);
+  // Between table points the interpolation follows Drummond & Tahir (which
+  // meets the table to 0.07 % at 0.05 and 0.10) instead of a straight line in
+  // log F, which would be 1 % off at c = 0.064.
+  const double c = 0.064;
+  const double dt64 = a * a / (8 * c) * (-std::log(c) - 1.476 + 2 * c - 1.774 * c * c + 4.076 * c * c * c);
+  EXPECT_NEAR(cylinder_array_permeability(D, c).k / dt64, 1.0, 1e-3);
   // Gebart's close-packing law and the table agree at c = 0.75 (measured 0.3 %).
   const double gebart = 16.0 / (9 * M_PI * std::sqrt(2.0)) * a * a * std::pow(std::sqrt(M_PI / 4 / 0.75) - 1, 2.5);
   EXPECT_NEAR(cylinder_array_permeability(D, 0.75).k / gebart, 1.0, 1e-2);

@@ -47,30 +47,63 @@ double sphere_array_drag_sangani_acrivos(double c) {
   return K;
 }
 
-double sphere_array_drag_zick_homsy(double c) { return log_interpolate(zick_homsy, c); }
+double sphere_array_drag_zick_homsy(double c) {
+  // Between the tabulated points the ratio of the table to the series (1.0003
+  // at 0.216, 0.84 at 0.5236) is interpolated linearly in c.
+  std::vector<Point> ratio;
+  for (const auto& p : zick_homsy) ratio.push_back({p.c, p.value / sphere_array_drag_sangani_acrivos(p.c)});
+  return log_interpolate(ratio, c) * sphere_array_drag_sangani_acrivos(c);
+}
 
 Reference sphere_array_permeability(double D, double c) {
   // The series agrees with the table to 0.03 % up to c = 0.22 and drifts above.
   if (c <= 0.22) return {D * D / (18 * c * sphere_array_drag_sangani_acrivos(c)), "Sangani & Acrivos (1982) series"};
-  return {D * D / (18 * c * sphere_array_drag_zick_homsy(c)), "Zick & Homsy (1982) Table 2, log-interpolated"};
+  return {D * D / (18 * c * sphere_array_drag_zick_homsy(c)), "Zick & Homsy (1982) Table 2, interpolated with the series"};
 }
 
-double cylinder_array_drag_sangani_acrivos(double c) { return log_interpolate(sangani_acrivos_2d, c); }
+namespace {
+
+// Dilute and close-packing laws for the square array, as F / (mu U).
+double drummond_tahir_drag(double c) {
+  // Drummond & Tahir (1984): k / a^2 = (1 / 8c) [-ln c - 1.476 + 2c - 1.774 c^2 + 4.076 c^3].
+  const double k_over_a2 = (-std::log(c) - 1.476 + 2 * c - 1.774 * c * c + 4.076 * c * c * c) / (8 * c);
+  return M_PI / (c * k_over_a2);
+}
+double gebart_drag(double c) {
+  // Gebart (1992): k / a^2 = 16 / (9 pi sqrt 2) (sqrt(c_max / c) - 1)^(5/2), c_max = pi/4.
+  const double k_over_a2 = 16.0 / (9 * M_PI * std::sqrt(2.0)) * std::pow(std::sqrt(M_PI / 4 / c) - 1, 2.5);
+  return M_PI / (c * k_over_a2);
+}
+
+}  // namespace
+
+double cylinder_array_drag_sangani_acrivos(double c) {
+  // Between the tabulated points the smooth ratio of the table to the law that
+  // fits its end of the range is interpolated linearly in c: Drummond & Tahir
+  // up to c = 0.2 (ratio 1.0004 .. 1.015), Gebart above (ratio 1.25 .. 1.003).
+  // Raw interpolation of the table would be off by up to 3 % between points.
+  const bool dilute = c <= 0.2;
+  std::vector<Point> ratio;
+  for (const auto& p : sangani_acrivos_2d)
+    if ((p.c <= 0.2) == dilute || p.c == 0.2)
+      ratio.push_back({p.c, p.value / (dilute ? drummond_tahir_drag(p.c) : gebart_drag(p.c))});
+  if (c < ratio.front().c || c > ratio.back().c) throw std::out_of_range("outside the tabulated solid fractions");
+  double r = ratio.back().value;
+  for (std::size_t i = 1; i < ratio.size(); ++i)
+    if (c <= ratio[i].c) {
+      const double t = (c - ratio[i - 1].c) / (ratio[i].c - ratio[i - 1].c);
+      r = (1 - t) * ratio[i - 1].value + t * ratio[i].value;
+      break;
+    }
+  return r * (dilute ? drummond_tahir_drag(c) : gebart_drag(c));
+}
 
 Reference cylinder_array_permeability(double D, double c) {
-  const double a = 0.5 * D;
-  if (c < 0.05) {
-    // Drummond & Tahir (1984), dilute square arrays.
-    const double k = a * a / (8 * c) * (-std::log(c) - 1.476 + 2 * c - 1.774 * c * c + 4.076 * c * c * c);
-    return {k, "Drummond & Tahir (1984)"};
-  }
-  if (c > 0.75) {
-    // Gebart (1992), near close packing.
-    const double cmax = M_PI / 4;
-    return {16.0 / (9 * M_PI * std::sqrt(2.0)) * a * a * std::pow(std::sqrt(cmax / c) - 1, 2.5), "Gebart (1992)"};
-  }
-  const double area = M_PI * a * a / c;
-  return {area / cylinder_array_drag_sangani_acrivos(c), "Sangani & Acrivos (1982) Table 1, log-interpolated"};
+  const double area = M_PI * D * D / (4 * c);
+  if (c < 0.05) return {area / drummond_tahir_drag(c), "Drummond & Tahir (1984)"};
+  if (c > 0.75) return {area / gebart_drag(c), "Gebart (1992)"};
+  return {area / cylinder_array_drag_sangani_acrivos(c),
+          "Sangani & Acrivos (1982) Table 1, interpolated with Drummond & Tahir / Gebart"};
 }
 
 }  // namespace poresph

@@ -63,10 +63,13 @@ struct Permeability {
   double k_darcy = 0, k_interstitial = 0, reynolds = 0;
   double porosity_discrete = 0, porosity_nominal = 0, solid_fraction = 0;
   Reference reference{0, ""};
+  // The same reference at the solid fraction of the grain's particles
+  // (n_solid dx^D / V): the flow error without the lattice's shape error.
+  double discrete_solid_fraction = 0, reference_discrete = 0;
 };
 
 template <int D>
-Permeability permeability(const Scene& s, const FlowStats& f, int nfluid) {
+Permeability permeability(const Scene& s, const FlowStats& f, int nfluid, int nsolid) {
   Permeability k;
   double g2 = 0;
   for (int d = 0; d < D; ++d) g2 += s.body_force[d] * s.body_force[d];
@@ -100,8 +103,14 @@ Permeability permeability(const Scene& s, const FlowStats& f, int nfluid) {
   }();
   if (grains == 1 && cubic) {
     try {
-      k.reference = D == 3 ? sphere_array_permeability(diameter, k.solid_fraction)
-                           : cylinder_array_permeability(diameter, k.solid_fraction);
+      auto exact = [&](double d, double c) {
+        return D == 3 ? sphere_array_permeability(d, c) : cylinder_array_permeability(d, c);
+      };
+      k.reference = exact(diameter, k.solid_fraction);
+      // The same cell around a grain of the particles' volume.
+      k.discrete_solid_fraction = nsolid * std::pow(s.dx, D) / volume;
+      const double d_equivalent = diameter * std::pow(k.discrete_solid_fraction / k.solid_fraction, 1.0 / D);
+      k.reference_discrete = exact(d_equivalent, k.discrete_solid_fraction).k;
     } catch (const std::exception&) {
       k.reference = {0, ""};
     }
@@ -224,7 +233,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   const double throughput = double(result.particles) * result.steps / result.wall_time;
   // An unstable run measured nothing: no permeability is reported for it.
   const Permeability k =
-      result.exit_code == 0 ? permeability<D>(s, stats, solver.fluid_count()) : Permeability{};
+      result.exit_code == 0 ? permeability<D>(s, stats, solver.fluid_count(), solver.solid_count()) : Permeability{};
   // The steady value: the fit's extrapolation, else the last window's mean.
   const bool fitted =
       s.steady_tolerance > 0 && s.steady_method == "fit" && steady.fit().valid && result.status == "steady";
@@ -275,7 +284,10 @@ RunResult run(const Scene& s, const RunOptions& opt) {
       << ", \"reynolds\": " << k.reynolds;
     if (k.reference.k > 0)
       j << ", \"reference_m2\": " << k.reference.k << ", \"reference_source\": " << json_string(k.reference.source)
-        << ", \"relative_error\": " << result.k / k.reference.k - 1;
+        << ", \"relative_error\": " << result.k / k.reference.k - 1
+        << ", \"discrete_solid_fraction\": " << k.discrete_solid_fraction
+        << ", \"reference_discrete_m2\": " << k.reference_discrete
+        << ", \"relative_error_discrete\": " << result.k / k.reference_discrete - 1;
     j << "}";
   }
   j << "\n}\n";
@@ -296,6 +308,9 @@ RunResult run(const Scene& s, const RunOptions& opt) {
       std::printf("  reference at solid fraction %.4f: %.4g m^2 (%s): error %+.2f %% at %.2f s run time\n",
                   k.solid_fraction, k.reference.k, k.reference.source.c_str(), 100 * (result.k / k.reference.k - 1),
                   result.wall_time);
+    if (k.reference_discrete > 0)
+      std::printf("  against the grain as discretised (solid fraction %.4f): %.4g m^2, error %+.2f %%\n",
+                  k.discrete_solid_fraction, k.reference_discrete, 100 * (result.k / k.reference_discrete - 1));
   }
   if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
   std::printf("  output: %s\n", out.path().c_str());

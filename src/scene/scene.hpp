@@ -43,6 +43,14 @@ struct Scene {
   KernelType kernel = KernelType::WendlandC2;
   double h_ratio = 1.3;  // h / dx
   WallModel wall = WallModel::Dummy;
+  // Moving particles (Lagrangian, the paper's method) or particles fixed on the
+  // lattice, where only velocity and density evolve: the unsteady Stokes
+  // equations with artificial compressibility, for Re << 1 (the Darcy regime).
+  bool fixed_particles = false;
+  // Grain particles: the lattice points inside the grain ("inside", the
+  // paper's), or the closest shells of points whose volume best matches the
+  // grain's ("matched").
+  bool matched_grain_volume = true;
   ViscosityForm viscosity = ViscosityForm::Morris;
   double xi = 0.0;           // viscous constant (Cleary xi); 0 calibrates it on the lattice
   double eta2_ratio = 0.01;  // eta^2 / h^2

@@ -53,6 +53,12 @@ const std::vector<Key>& schema() {
       {"numerics.wall_model", "string", "", "dummy",
        "dummy (Adami et al. 2012 extrapolated pressure, mirrored velocity) or paper (repulsive force + no-slip "
        "shear)."},
+      {"numerics.particles", "string", "", "moving",
+       "moving (Lagrangian, the paper's) or fixed (particles stay on the lattice: unsteady Stokes equations "
+       "without the convective term, for Re << 1; the accurate choice for permeability)."},
+      {"numerics.grain_volume", "string", "", "matched",
+       "matched (grain particles: the shells of lattice points closest to the centre whose volume best matches "
+       "the grain's) or inside (every lattice point inside the grain, the paper's)."},
       {"numerics.viscosity", "string", "", "morris", "Viscous term: morris (Morris 1997) or cleary (paper eq 6)."},
       {"numerics.viscous_constant", "number", "", "lattice",
        "Cleary's xi (or Morris' factor); omitted: calibrated on the particle lattice."},
@@ -396,6 +402,11 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto n = get("numerics", "wall_model"))
     s.wall = r.choice(n, "numerics.wall_model",
                       std::map<std::string, WallModel>{{"dummy", WallModel::Dummy}, {"paper", WallModel::Paper}});
+  if (auto n = get("numerics", "particles"))
+    s.fixed_particles = r.choice(n, "numerics.particles", std::map<std::string, bool>{{"moving", false}, {"fixed", true}});
+  if (auto n = get("numerics", "grain_volume"))
+    s.matched_grain_volume =
+        r.choice(n, "numerics.grain_volume", std::map<std::string, bool>{{"matched", true}, {"inside", false}});
   if (auto n = get("numerics", "viscosity"))
     s.viscosity = r.choice(
         n, "numerics.viscosity",

@@ -1,6 +1,7 @@
 #pragma once
 // Solid shapes (device side) and the lattice that places fluid and solid
 // particles on one grid (host side).
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -70,22 +71,60 @@ std::array<int, D> lattice_counts(const Scene& scene) {
 }
 
 template <int D>
+Vec<D> lattice_point(long k, const std::array<int, D>& n, double dx) {
+  Vec<D> x;
+  for (int d = 0; d < D; ++d) {
+    x[d] = (static_cast<double>(k % n[d]) + 0.5) * dx;
+    k /= n[d];
+  }
+  return x;
+}
+
+// The radius whose lattice points (strictly inside) best match the volume of
+// the sphere: the shells of equal distance are taken whole, so the grain keeps
+// the lattice's symmetry.
+template <int D>
+double volume_matched_radius(const Shape<D>& sphere, const PeriodicBox<D>& box, const std::array<int, D>& n,
+                             double dx, long total) {
+  std::vector<double> d2;
+  const double reach2 = (sphere.radius + 2 * dx) * (sphere.radius + 2 * dx);
+  for (long k = 0; k < total; ++k) {
+    const double r2 = norm2(box.separation(lattice_point<D>(k, n, dx), sphere.centre));
+    if (r2 < reach2) d2.push_back(r2);
+  }
+  std::sort(d2.begin(), d2.end());
+  const double target = (D == 3 ? 4.0 / 3.0 * compat::pi * std::pow(sphere.radius, 3)
+                                : compat::pi * sphere.radius * sphere.radius) /
+                        std::pow(dx, D);
+  double best_cut = 0.0, best_miss = target;
+  for (std::size_t i = 0; i < d2.size(); ++i) {
+    const bool shell_end = i + 1 == d2.size() || d2[i + 1] > d2[i] * (1 + 1e-9) + 1e-30;
+    if (!shell_end) continue;
+    const double miss = std::abs(double(i + 1) - target);
+    if (miss < best_miss) {
+      best_miss = miss;
+      best_cut = i + 1 < d2.size() ? 0.5 * (std::sqrt(d2[i]) + std::sqrt(d2[i + 1])) : std::sqrt(d2[i]) + dx;
+    }
+  }
+  return best_cut;
+}
+
+template <int D>
 Lattice<D> build_lattice(const Scene& scene) {
   const auto n = lattice_counts<D>(scene);
   const auto box = make_box<D>(scene);
-  std::vector<Shape<D>> shapes;
-  for (const auto& s : scene.solids) shapes.push_back(make_shape<D>(s));
   long total = 1;
   for (int d = 0; d < D; ++d) total *= n[d];
+  std::vector<Shape<D>> shapes;
+  for (const auto& s : scene.solids) {
+    shapes.push_back(make_shape<D>(s));
+    if (s.kind == SolidSpec::Sphere && scene.matched_grain_volume)
+      shapes.back().radius = volume_matched_radius<D>(shapes.back(), box, n, scene.dx, total);
+  }
   Lattice<D> lat;
   lat.x.reserve(total);
   for (long k = 0; k < total; ++k) {
-    Vec<D> x;
-    long rest = k;
-    for (int d = 0; d < D; ++d) {
-      x[d] = (static_cast<double>(rest % n[d]) + 0.5) * scene.dx;
-      rest /= n[d];
-    }
+    const Vec<D> x = lattice_point<D>(k, n, scene.dx);
     int inside = -1;
     for (std::size_t s = 0; s < shapes.size() && inside < 0; ++s)
       if (shapes[s].signed_distance(x, box) < 0.0) inside = static_cast<int>(s);

@@ -172,12 +172,13 @@ void Solver<D, Kernel, ExecSpace>::half_drift_and_predict(double dt) {
   const auto p = p_;
   const auto box = model_.box;
   const auto eos = model_.eos;
+  const bool moving = !scene_.fixed_particles;
   Kokkos::parallel_for(
       "poresph::predict", Kokkos::RangePolicy<ExecSpace>(space_, 0, p.n), KOKKOS_LAMBDA(const int i) {
         if (p.type(i) != Fluid) return;
         const Vec<D> v = load<D>(p.v, i);
         store<D>(p.v_start, i, v);
-        store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
+        if (moving) store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
         store<D>(p.v, i, v + (0.5 * dt) * load<D>(p.a, i));
         p.rho_start(i) = p.rho(i);
         p.rho(i) += 0.5 * dt * p.drho(i);
@@ -192,6 +193,7 @@ void Solver<D, Kernel, ExecSpace>::finish_step(double dt) {
   const auto eos = model_.eos;
   double v2 = 0.0, a2 = 0.0, dev = 0.0;
   int bad = 0;
+  const bool moving = !scene_.fixed_particles;
   Kokkos::parallel_reduce(
       "poresph::correct", Kokkos::RangePolicy<ExecSpace>(space_, 0, p.n),
       KOKKOS_LAMBDA(const int i, double& vm, double& am, double& dm, int& nonfinite) {
@@ -199,7 +201,7 @@ void Solver<D, Kernel, ExecSpace>::finish_step(double dt) {
         const Vec<D> a = load<D>(p.a, i);
         const Vec<D> v = load<D>(p.v_start, i) + dt * a;
         store<D>(p.v, i, v);
-        store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
+        if (moving) store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
         const double rho = p.rho_start(i) + dt * p.drho(i);
         p.rho(i) = rho;
         p.p(i) = eos.pressure(rho);
@@ -213,7 +215,7 @@ void Solver<D, Kernel, ExecSpace>::finish_step(double dt) {
   info_.v_max = std::sqrt(v2);
   info_.a_max = std::sqrt(a2);
   info_.density_deviation = dev;
-  drift_since_build_ += 0.5 * dt * info_.v_max;
+  if (moving) drift_since_build_ += 0.5 * dt * info_.v_max;
   if (bad > 0) fail("non-finite velocity, acceleration or density", -1);
   if (dev > scene_.density_bound)
     fail("density deviation " + std::to_string(dev) +
@@ -228,7 +230,7 @@ void Solver<D, Kernel, ExecSpace>::step(double dt_cap) {
   info_.limiter = dt_cap < dt_free ? DtLimiter::EndTime : limiter;
   info_.dt = dt;
   half_drift_and_predict(dt);
-  drift_since_build_ += 0.5 * dt * info_.v_max;
+  if (!scene_.fixed_particles) drift_since_build_ += 0.5 * dt * info_.v_max;
   if (drift_since_build_ > 0.5 * skin_) rebuild_neighbors();
   evaluate_forces();
   time_ += dt;

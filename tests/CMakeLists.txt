@@ -10,6 +10,7 @@ add_executable(poresph_tests
   test_conservation.cpp
   test_references.cpp
   test_steady_state.cpp
+  test_geometry.cpp
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)
@@ -83,3 +84,14 @@ add_test(NAME ${POREPH_BACKEND}.cli.unstable_diagnosis
 add_test(NAME ${POREPH_BACKEND}.cli.unstable_snapshot
          COMMAND /usr/bin/python3 -c "import json,h5py,sys; r=json.load(open(sys.argv[1]+'/result.json')); assert r['status']=='unstable' and 'permeability' not in r; f=h5py.File(sys.argv[1]+'/snapshot_000001.h5'); assert f.attrs['step']==r['steps'], (f.attrs['step'], r['steps']); print('final snapshot at step', r['steps'])" ${RUNS}/unstable)
 set_tests_properties(${POREPH_BACKEND}.cli.unstable_snapshot PROPERTIES DEPENDS ${POREPH_BACKEND}.cli.unstable_diagnosis)
+# Physics regression on the real executable: the 2D square array at solid
+# fraction 0.064 (8 particles per diameter, fixed particles, steady-state stop)
+# against Sangani & Acrivos; measured -0.8 %.
+add_test(NAME ${POREPH_BACKEND}.cli.permeability_2d
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.particles=fixed
+                 --set run.end_time=0.3 --set run.steady_tolerance=0.002 --set run.steady_window=0.02
+                 --set output.snapshot_interval=1 -o ${RUNS}/permeability_2d --overwrite --quiet)
+set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d PROPERTIES FIXTURES_SETUP permeability_2d)
+add_test(NAME ${POREPH_BACKEND}.cli.permeability_2d_error
+         COMMAND /usr/bin/python3 -c "import json,sys; k=json.load(open(sys.argv[1]+'/result.json'))['permeability']; e=k['relative_error']; print('k error against Sangani & Acrivos: %+.2f %%' % (100*e)); sys.exit(abs(e) > 0.02)" ${RUNS}/permeability_2d)
+set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d_error PROPERTIES FIXTURES_REQUIRED permeability_2d)

@@ -30,10 +30,12 @@ TEST(SteadyState, FitStopsEarlierThanPlainAtEqualError) {
     plain.add(t, u);
     fitted.add(t, u);
     if (t_plain < 0 && plain.plain_converged()) t_plain = t, est_plain = plain.window_mean();
-    if (t_fit < 0 && i % 5 == 0 && fitted.refit().valid && fitted.fit_converged()) t_fit = t, est_fit = fitted.fit().u_inf;
+    if (t_fit < 0 && i % 5 == 0 && fitted.refit().valid && fitted.fit_converged())
+      t_fit = t, est_fit = fitted.fit().u_inf;
   }
-  std::printf("[steady state] plain: stop at t = %.3f s, estimate error %+.2f %%; fit: stop at t = %.3f s, error %+.2f %%\n",
-              t_plain, 100 * (est_plain / 0.1 - 1), t_fit, 100 * (est_fit / 0.1 - 1));
+  std::printf(
+      "[steady state] plain: stop at t = %.3f s, estimate error %+.2f %%; fit: stop at t = %.3f s, error %+.2f %%\n",
+      t_plain, 100 * (est_plain / 0.1 - 1), t_fit, 100 * (est_fit / 0.1 - 1));
   ASSERT_GT(t_plain, 0);
   ASSERT_GT(t_fit, 0);
   EXPECT_LT(t_fit, t_plain);

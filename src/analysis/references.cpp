@@ -58,7 +58,8 @@ double sphere_array_drag_zick_homsy(double c) {
 Reference sphere_array_permeability(double D, double c) {
   // The series agrees with the table to 0.03 % up to c = 0.22 and drifts above.
   if (c <= 0.22) return {D * D / (18 * c * sphere_array_drag_sangani_acrivos(c)), "Sangani & Acrivos (1982) series"};
-  return {D * D / (18 * c * sphere_array_drag_zick_homsy(c)), "Zick & Homsy (1982) Table 2, interpolated with the series"};
+  return {D * D / (18 * c * sphere_array_drag_zick_homsy(c)),
+          "Zick & Homsy (1982) Table 2, interpolated with the series"};
 }
 
 namespace {

@@ -65,8 +65,10 @@ const ExponentialFit& SteadyState::refit() {
     if (t_[i] > 0 && t_[i] >= t_.back() - 4 * window_) t.push_back(t_[i]), u.push_back(u_[i]);
   fit_ = fit_exponential(t, u);
   const double scale = std::abs(fit_.u_inf);
+  // Extrapolate only once a full time constant has been seen.
   fit_converged_ = fit_.valid && scale > 0 && fit_.sigma < tol_ * scale &&
-                   std::abs(fit_.u_inf - previous_u_inf_) < tol_ * scale && t_.back() >= 2 * window_;
+                   std::abs(fit_.u_inf - previous_u_inf_) < tol_ * scale && t_.back() >= 2 * window_ &&
+                   t_.back() >= fit_.tau;
   previous_u_inf_ = fit_.u_inf;
   return fit_;
 }

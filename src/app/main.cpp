@@ -60,8 +60,7 @@ int main(int argc, char* argv[]) {
       std::printf("%s: valid (%dD, spacing %g m)\n", file.c_str(), scene.dim, scene.dx);
       return 0;
     }
-    if (opt.output.empty())
-      opt.output = "runs/" + scene.name + (*perm ? "-permeability" : *conv ? "-convergence" : "");
+    if (opt.output.empty()) opt.output = "runs/" + scene.name + (*perm ? "-permeability" : *conv ? "-convergence" : "");
     poresph::compat::initialize(argc, argv);
     int status = 0;
     try {

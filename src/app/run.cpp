@@ -56,11 +56,12 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-// The permeability measured from the last sample, with the exact reference
-// for a single grain in the periodic cell (simple cubic or square array).
+// What a grain scene's permeability is compared with: porosities, the
+// Reynolds number of the last sample, and the exact reference for a single
+// grain in the periodic cell (simple cubic or square array).
 struct Permeability {
   bool available = false;
-  double k_darcy = 0, k_interstitial = 0, reynolds = 0;
+  double reynolds = 0;
   double porosity_discrete = 0, porosity_nominal = 0, solid_fraction = 0;
   Reference reference{0, ""};
   // The same reference at the solid fraction of the grain's particles
@@ -75,9 +76,8 @@ Permeability permeability(const Scene& s, const FlowStats& f, int nfluid, int ns
   for (int d = 0; d < D; ++d) g2 += s.body_force[d] * s.body_force[d];
   if (g2 == 0) return k;
   const double g = std::sqrt(g2);
-  double us = 0, ui = 0, volume = 1, solid = 0;
+  double ui = 0, volume = 1, solid = 0;
   for (int d = 0; d < D; ++d) {
-    us += f.superficial[d] * s.body_force[d] / g;
     ui += f.mean[d] * s.body_force[d] / g;
     volume *= s.box[d];
   }
@@ -90,8 +90,6 @@ Permeability permeability(const Scene& s, const FlowStats& f, int nfluid, int ns
     solid += D == 3 ? M_PI * std::pow(sp.diameter, 3) / 6 : M_PI * sp.diameter * sp.diameter / 4;
   }
   k.available = true;
-  k.k_darcy = s.mu * us / (s.rho0 * g);
-  k.k_interstitial = s.mu * ui / (s.rho0 * g);
   k.porosity_nominal = 1 - solid / volume;
   k.porosity_discrete = nfluid * std::pow(s.dx, D) / volume;
   k.solid_fraction = solid / volume;
@@ -110,7 +108,11 @@ Permeability permeability(const Scene& s, const FlowStats& f, int nfluid, int ns
       // The same cell around a grain of the particles' volume.
       k.discrete_solid_fraction = nsolid * std::pow(s.dx, D) / volume;
       const double d_equivalent = diameter * std::pow(k.discrete_solid_fraction / k.solid_fraction, 1.0 / D);
-      k.reference_discrete = exact(d_equivalent, k.discrete_solid_fraction).k;
+      try {
+        k.reference_discrete = exact(d_equivalent, k.discrete_solid_fraction).k;
+      } catch (const std::exception&) {
+        k.reference_discrete = 0;  // the particles' grain lies beyond the tables (touching spheres)
+      }
     } catch (const std::exception&) {
       k.reference = {0, ""};
     }
@@ -237,6 +239,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   // The steady value: the fit's extrapolation, else the last window's mean.
   const bool fitted =
       s.steady_tolerance > 0 && s.steady_method == "fit" && steady.fit().valid && result.status == "steady";
+  double k_interstitial = 0.0;
   if (g > 0 && result.exit_code == 0) {
     result.body_force = g;
     result.superficial = fitted                   ? steady.fit().u_inf
@@ -244,8 +247,12 @@ RunResult run(const Scene& s, const RunOptions& opt) {
                                                   : along(stats.superficial);
     result.interstitial = along(stats.mean);
     result.k = s.mu * result.superficial / (s.rho0 * g);
+    // The paper's interstitial variant, scaled like the steady estimate.
+    const double us = along(stats.superficial);
+    k_interstitial = us != 0.0 ? result.k * along(stats.mean) / us : 0.0;
     result.reynolds = k.reynolds;
     result.reference = k.reference.k;
+    result.reference_discrete = k.reference_discrete;
     result.reference_source = k.reference.source;
   }
 
@@ -278,7 +285,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     j << ",\n  \"steady_fit\": {\"u_inf_m_per_s\": " << steady.fit().u_inf
       << ", \"sigma_m_per_s\": " << steady.fit().sigma << ", \"tau_s\": " << steady.fit().tau << "}";
   if (k.available) {
-    j << ",\n  \"permeability\": {\"k_darcy_m2\": " << result.k << ", \"k_interstitial_m2\": " << k.k_interstitial
+    j << ",\n  \"permeability\": {\"k_darcy_m2\": " << result.k << ", \"k_interstitial_m2\": " << k_interstitial
       << ", \"superficial_velocity_m_per_s\": " << result.superficial << ", \"solid_fraction\": " << k.solid_fraction
       << ", \"porosity_nominal\": " << k.porosity_nominal << ", \"porosity_discrete\": " << k.porosity_discrete
       << ", \"reynolds\": " << k.reynolds;
@@ -293,27 +300,29 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   j << "\n}\n";
   out.write_atomic("result.json", j.str());
 
-  std::printf("poresph %s: %s on %s\n", s.name.c_str(), result.status.c_str(), backend_description().c_str());
-  std::printf("  particles: %d fluid, %d solid; %ld steps to t = %.4g s in %.2f s wall (%.3g particle-steps/s)\n",
-              solver.fluid_count(), solver.solid_count(), result.steps, result.simulated_time, result.wall_time,
-              throughput);
-  std::printf("  final: kinetic energy %.4g J, max density deviation %.2e\n", stats.kinetic_energy,
-              solver.last_step().density_deviation);
-  if (k.available) {
-    std::printf(
-        "  permeability (Darcy, superficial velocity %.4g m/s): k = %.4g m^2 = %.4g darcy; interstitial variant "
-        "%.4g m^2\n",
-        result.superficial, result.k, result.k / 9.869233e-13, k.k_interstitial);
-    if (k.reference.k > 0)
-      std::printf("  reference at solid fraction %.4f: %.4g m^2 (%s): error %+.2f %% at %.2f s run time\n",
-                  k.solid_fraction, k.reference.k, k.reference.source.c_str(), 100 * (result.k / k.reference.k - 1),
-                  result.wall_time);
-    if (k.reference_discrete > 0)
-      std::printf("  against the grain as discretised (solid fraction %.4f): %.4g m^2, error %+.2f %%\n",
-                  k.discrete_solid_fraction, k.reference_discrete, 100 * (result.k / k.reference_discrete - 1));
+  if (opt.summary) {
+    std::printf("poresph %s: %s on %s\n", s.name.c_str(), result.status.c_str(), backend_description().c_str());
+    std::printf("  particles: %d fluid, %d solid; %ld steps to t = %.4g s in %.2f s wall (%.3g particle-steps/s)\n",
+                solver.fluid_count(), solver.solid_count(), result.steps, result.simulated_time, result.wall_time,
+                throughput);
+    std::printf("  final: kinetic energy %.4g J, max density deviation %.2e\n", stats.kinetic_energy,
+                solver.last_step().density_deviation);
+    if (k.available) {
+      std::printf(
+          "  permeability (Darcy, superficial velocity %.4g m/s): k = %.4g m^2 = %.4g darcy; interstitial variant "
+          "%.4g m^2\n",
+          result.superficial, result.k, result.k / 9.869233e-13, k_interstitial);
+      if (k.reference.k > 0)
+        std::printf("  reference at solid fraction %.4f: %.4g m^2 (%s): error %+.2f %% at %.2f s run time\n",
+                    k.solid_fraction, k.reference.k, k.reference.source.c_str(), 100 * (result.k / k.reference.k - 1),
+                    result.wall_time);
+      if (k.reference_discrete > 0)
+        std::printf("  against the grain as discretised (solid fraction %.4f): %.4g m^2, error %+.2f %%\n",
+                    k.discrete_solid_fraction, k.reference_discrete, 100 * (result.k / k.reference_discrete - 1));
+    }
+    if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
+    std::printf("  output: %s\n", out.path().c_str());
   }
-  if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
-  std::printf("  output: %s\n", out.path().c_str());
   return result;
 }
 

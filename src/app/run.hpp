@@ -10,6 +10,7 @@ struct RunOptions {
   std::string output;  // directory
   bool overwrite = false;
   bool quiet = false;
+  bool summary = true;  // print the run's summary on stdout
 };
 
 // What a finished run measured (along the body force where one is set).
@@ -20,12 +21,13 @@ struct RunResult {
   double simulated_time = 0.0;  // [s]
   double wall_time = 0.0;       // [s]
   int particles = 0, fluid = 0;
-  double body_force = 0.0;    // |F_b| [m/s^2]
-  double superficial = 0.0;   // U_s along F_b [m/s] (steady estimate when stopped at steady state)
-  double interstitial = 0.0;  // mean fluid velocity along F_b [m/s]
-  double reynolds = 0.0;      // rho |u| D / mu with the interstitial velocity and grain diameter
-  double k = 0.0;             // mu U_s / (rho0 |F_b|) [m^2]
-  double reference = 0.0;     // exact k at this solid fraction [m^2] (0: none)
+  double body_force = 0.0;          // |F_b| [m/s^2]
+  double superficial = 0.0;         // U_s along F_b [m/s] (steady estimate when stopped at steady state)
+  double interstitial = 0.0;        // mean fluid velocity along F_b [m/s]
+  double reynolds = 0.0;            // rho |u| D / mu with the interstitial velocity and grain diameter
+  double k = 0.0;                   // mu U_s / (rho0 |F_b|) [m^2]
+  double reference = 0.0;           // exact k at this solid fraction [m^2] (0: none)
+  double reference_discrete = 0.0;  // exact k for a grain of the particles' volume [m^2] (0: none)
   std::string reference_source;
 };
 

@@ -22,6 +22,7 @@ RunOptions sub_run(const RunOptions& o, const std::string& name) {
   RunOptions r = o;
   r.output = o.output + "/" + name;
   r.quiet = true;
+  r.summary = false;
   return r;
 }
 
@@ -58,8 +59,7 @@ int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOpt
   for (int i = 0; i < n; ++i) {
     const double dev = U(i) / (slope * F(i)) - 1;
     nonlinear |= std::abs(dev) > 0.02 || runs[i].reynolds > 1.0;
-    std::printf("  %12.4g %14.6g %+11.2f%% %9.3g %12.2f\n", F(i), U(i), 100 * dev, runs[i].reynolds,
-                runs[i].wall_time);
+    std::printf("  %12.4g %14.6g %+11.2f%% %9.3g %12.2f\n", F(i), U(i), 100 * dev, runs[i].reynolds, runs[i].wall_time);
     csv.row({F(i), U(i), slope * F(i), runs[i].reynolds, runs[i].k, double(runs[i].steps), runs[i].wall_time});
   }
   csv.close();
@@ -74,9 +74,9 @@ int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOpt
   j.precision(10);
   j << "{\"scene\": \"" << base.name << "\", \"slope_s\": " << slope << ", \"k_m2\": " << k
     << ", \"k_darcy\": " << k / 9.869233e-13 << ", \"relative_residual\": " << residual
-    << ", \"reference_m2\": " << runs[0].reference << ", \"relative_error\": "
-    << (runs[0].reference > 0 ? k / runs[0].reference - 1 : 0.0) << ", \"linear\": " << (nonlinear ? "false" : "true")
-    << "}\n";
+    << ", \"reference_m2\": " << runs[0].reference
+    << ", \"relative_error\": " << (runs[0].reference > 0 ? k / runs[0].reference - 1 : 0.0)
+    << ", \"linear\": " << (nonlinear ? "false" : "true") << "}\n";
   out.write_atomic("permeability.json", j.str());
   return 0;
 }
@@ -89,9 +89,9 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
   OutputDir out(opt.output, opt.overwrite);
   CsvWriter csv(out, "convergence.csv",
                 {"per_diameter", "spacing_m", "particles", "steps", "wall_time_s", "k_m2", "reference_m2",
-                 "relative_error"});
-  std::printf("\nResolution study of %s:\n  %6s %10s %10s %9s %12s %12s %9s\n", base.name.c_str(), "D/dx", "particles",
-              "steps", "wall [s]", "k [m^2]", "reference", "error");
+                 "relative_error", "reference_discrete_m2", "relative_error_discrete"});
+  std::printf("\nResolution study of %s:\n  %6s %10s %10s %9s %12s %12s %9s %14s\n", base.name.c_str(), "D/dx",
+              "particles", "steps", "wall [s]", "k [m^2]", "reference", "error", "vs discretised");
   for (int n : per_diameter) {
     Scene s = with_steady_stop(base);
     s.dx = grain->diameter / n;
@@ -103,9 +103,11 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
     const RunResult r = run_scene(s, sub_run(opt, "D_over_dx_" + std::to_string(n)));
     if (r.exit_code != 0) return r.exit_code;
     const double err = r.reference > 0 ? r.k / r.reference - 1 : 0.0;
-    std::printf("  %6d %10d %10ld %9.1f %12.5g %12.5g %+8.2f%%\n", n, r.particles, r.steps, r.wall_time, r.k,
-                r.reference, 100 * err);
-    csv.row({double(n), s.dx, double(r.particles), double(r.steps), r.wall_time, r.k, r.reference, err});
+    const double err_d = r.reference_discrete > 0 ? r.k / r.reference_discrete - 1 : 0.0;
+    std::printf("  %6d %10d %10ld %9.1f %12.5g %12.5g %+8.2f%% %+13.2f%%\n", n, r.particles, r.steps, r.wall_time, r.k,
+                r.reference, 100 * err, 100 * err_d);
+    csv.row({double(n), s.dx, double(r.particles), double(r.steps), r.wall_time, r.k, r.reference, err,
+             r.reference_discrete, err_d});
   }
   csv.close();
   return 0;

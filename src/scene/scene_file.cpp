@@ -403,7 +403,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.wall = r.choice(n, "numerics.wall_model",
                       std::map<std::string, WallModel>{{"dummy", WallModel::Dummy}, {"paper", WallModel::Paper}});
   if (auto n = get("numerics", "particles"))
-    s.fixed_particles = r.choice(n, "numerics.particles", std::map<std::string, bool>{{"moving", false}, {"fixed", true}});
+    s.fixed_particles =
+        r.choice(n, "numerics.particles", std::map<std::string, bool>{{"moving", false}, {"fixed", true}});
   if (auto n = get("numerics", "grain_volume"))
     s.matched_grain_volume =
         r.choice(n, "numerics.grain_volume", std::map<std::string, bool>{{"matched", true}, {"inside", false}});

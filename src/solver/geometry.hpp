@@ -84,8 +84,8 @@ Vec<D> lattice_point(long k, const std::array<int, D>& n, double dx) {
 // the sphere: the shells of equal distance are taken whole, so the grain keeps
 // the lattice's symmetry.
 template <int D>
-double volume_matched_radius(const Shape<D>& sphere, const PeriodicBox<D>& box, const std::array<int, D>& n,
-                             double dx, long total) {
+double volume_matched_radius(const Shape<D>& sphere, const PeriodicBox<D>& box, const std::array<int, D>& n, double dx,
+                             long total) {
   std::vector<double> d2;
   const double reach2 = (sphere.radius + 2 * dx) * (sphere.radius + 2 * dx);
   for (long k = 0; k < total; ++k) {
@@ -93,9 +93,9 @@ double volume_matched_radius(const Shape<D>& sphere, const PeriodicBox<D>& box, 
     if (r2 < reach2) d2.push_back(r2);
   }
   std::sort(d2.begin(), d2.end());
-  const double target = (D == 3 ? 4.0 / 3.0 * compat::pi * std::pow(sphere.radius, 3)
-                                : compat::pi * sphere.radius * sphere.radius) /
-                        std::pow(dx, D);
+  const double target =
+      (D == 3 ? 4.0 / 3.0 * compat::pi * std::pow(sphere.radius, 3) : compat::pi * sphere.radius * sphere.radius) /
+      std::pow(dx, D);
   double best_cut = 0.0, best_miss = target;
   for (std::size_t i = 0; i < d2.size(); ++i) {
     const bool shell_end = i + 1 == d2.size() || d2[i + 1] > d2[i] * (1 + 1e-9) + 1e-30;

@@ -95,3 +95,7 @@ set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d PROPERTIES FIXTURES_S
 add_test(NAME ${POREPH_BACKEND}.cli.permeability_2d_error
          COMMAND /usr/bin/python3 -c "import json,sys; k=json.load(open(sys.argv[1]+'/result.json'))['permeability']; e=k['relative_error']; print('k error against Sangani & Acrivos: %+.2f %%' % (100*e)); sys.exit(abs(e) > 0.02)" ${RUNS}/permeability_2d)
 set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d_error PROPERTIES FIXTURES_REQUIRED permeability_2d)
+# The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
+# cases, each a pass only when stable and bounded or stopped with a diagnosis.
+add_test(NAME ${POREPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${POREPH_EXE}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

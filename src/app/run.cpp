@@ -292,8 +292,9 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     if (k.reference.k > 0)
       j << ", \"reference_m2\": " << k.reference.k << ", \"reference_source\": " << json_string(k.reference.source)
         << ", \"relative_error\": " << result.k / k.reference.k - 1
-        << ", \"discrete_solid_fraction\": " << k.discrete_solid_fraction
-        << ", \"reference_discrete_m2\": " << k.reference_discrete
+        << ", \"discrete_solid_fraction\": " << k.discrete_solid_fraction;
+    if (k.reference_discrete > 0)
+      j << ", \"reference_discrete_m2\": " << k.reference_discrete
         << ", \"relative_error_discrete\": " << result.k / k.reference_discrete - 1;
     j << "}";
   }
@@ -320,6 +321,9 @@ RunResult run(const Scene& s, const RunOptions& opt) {
         std::printf("  against the grain as discretised (solid fraction %.4f): %.4g m^2, error %+.2f %%\n",
                     k.discrete_solid_fraction, k.reference_discrete, 100 * (result.k / k.reference_discrete - 1));
     }
+    if (k.available && k.reynolds > 1.0)
+      std::printf("  note: Re = %.3g above 1: inertia is not negligible, the flow has left the Darcy regime%s\n",
+                  k.reynolds, s.fixed_particles ? " (and fixed particles drop the convective term)" : "");
     if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
     std::printf("  output: %s\n", out.path().c_str());
   }

@@ -369,9 +369,17 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     if (grains.empty()) r.error("resolution.per_diameter", "needs a [[grain]]");
     if (k < 2) r.error("resolution.per_diameter", "expected at least 2, got " + std::to_string(k));
     s.dx = grains[0].first.diameter / k;
-    // Round the cell to whole spacings when it was derived from a solid fraction.
-    if (fraction)
+    // Round the cell to whole spacings when it was derived from a solid
+    // fraction, and refuse a rounding that changes the fraction by over 1 %.
+    if (fraction) {
+      const double before = s.box[0];
       for (int d = 0; d < s.dim; ++d) s.box[d] = std::round(s.box[d] / s.dx) * s.dx;
+      const double changed = std::pow(before / s.box[0], s.dim) - 1;
+      if (std::abs(changed) > 0.01)
+        r.error("resolution.per_diameter", "a cell of whole spacings (" + std::to_string(s.box[0]) +
+                                               " m) changes the solid fraction by " + std::to_string(100 * changed) +
+                                               " %; give resolution.spacing instead");
+    }
     for (auto& g : s.solids)
       if (g.kind == SolidSpec::Sphere && grains.size() == 1 && !grains[0].second)
         for (int d = 0; d < s.dim; ++d) g.centre[d] = 0.5 * s.box[d];

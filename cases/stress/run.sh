@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# The stress suite: stiff and extreme cases, each with what it stresses and
+# what counts as a pass, run through the real executable; prints a table.
+#   usage: cases/stress/run.sh [--reduced] [POREPH_EXE]   (from the repository root)
+# Pass means a stable, bounded result within the stated bounds, or, where the
+# case is meant to fail, an early stop (exit 3) or rejection (exit 2) with a
+# one-line diagnosis. --reduced runs the cases that take seconds (CI).
+set -uo pipefail
+reduced=0
+[ "${1:-}" = "--reduced" ] && { reduced=1; shift; }
+exe=${1:-build/openmp/src/poresph}
+dir=cases/stress
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+export OMP_PROC_BIND=${OMP_PROC_BIND:-false}
+failures=0
+
+# json FILE EXPR: evaluates a Python expression on the result as r.
+json() { /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
+
+# case NAME WANT CHECK BASE ARGS...: WANT is the expected exit status, or
+# "0|3" where a stable bounded run and an early stop with a diagnosis both
+# pass; CHECK is a Python condition on r (result.json) for a run that exits 0.
+case_() {
+  local name=$1 want=$2 check=$3 base=$4
+  shift 4
+  local start=$(date +%s.%N)
+  "$exe" run "$dir/$base" -o "$out/$name" --quiet "$@" >"$out/$name.log" 2>"$out/$name.err"
+  local status=$? verdict=pass measured=""
+  local secs=$(/usr/bin/python3 -c "print(f'{$(date +%s.%N) - $start:.1f}')")
+  case "|$want|" in *"|$status|"*) ;; *) verdict=FAIL ;; esac
+  if [ "$status" -ne 0 ]; then
+    [ "$(grep -c . "$out/$name.err")" -eq 1 ] || verdict=FAIL
+    measured=$(cut -c1-90 "$out/$name.err")
+  elif [ -f "$out/$name/result.json" ]; then
+    measured=$(json "$out/$name/result.json" "'steps %d, max drho/rho %.1e, k error %+.2f %%, Re %.2g' % (r['steps'], r['final']['max_density_deviation'], 100*r.get('permeability',{}).get('relative_error',0), r.get('permeability',{}).get('reynolds',0))")
+    if [ -n "$check" ] && [ "$(json "$out/$name/result.json" "bool($check)")" != "True" ]; then verdict=FAIL; fi
+  fi
+  [ "$verdict" = pass ] || failures=$((failures + 1))
+  printf '%-26s %-5s exit %d  %6ss  %s\n' "$name" "$verdict" "$status" "$secs" "$measured"
+}
+
+echo "poresph stress suite ($([ $reduced = 1 ] && echo reduced || echo full)), $exe"
+# Viscosity 10 and 100 Pa s: the viscous dt limit dominates; Darcy says k does not depend on mu.
+case_ viscosity-1 0 "abs(r['permeability']['relative_error']) < 0.03" base-2d.toml
+case_ viscosity-10 0 "abs(r['permeability']['relative_error']) < 0.03" base-2d.toml --set fluid.viscosity=10 --set run.steady_window=0.002
+case_ viscosity-100 0 "abs(r['permeability']['relative_error']) < 0.03" base-2d.toml --set fluid.viscosity=100 --set run.steady_window=0.0002 --set run.end_time=0.003
+# Low sound speed, c = 5 and 3.5 V_max: density varies by several per cent:
+# bounded and reported, or stopped at the density bound with a diagnosis.
+case_ low-sound-speed-5 "0|3" "r['final']['max_density_deviation'] < 0.2" base-2d.toml --set fluid.sound_speed=0.5 --set numerics.density_bound=0.2
+case_ low-sound-speed-3.5 "0|3" "r['final']['max_density_deviation'] < 0.2" base-2d.toml --set fluid.sound_speed=0.35 --set numerics.density_bound=0.2
+# Coarse resolution: 4 particles per diameter still runs and reports its error.
+case_ coarse-4-per-diameter 0 "abs(r['permeability']['relative_error']) < 0.15" base-2d.toml --set resolution.per_diameter=4
+# A grain centred on the cell corner: it straddles every periodic seam.
+case_ grain-on-seam 0 "abs(r['permeability']['relative_error']) < 0.03" grain-on-seam.toml
+# Near-touching circles (solid fraction 0.766) whose 0.05 mm gap is below one spacing: rejected.
+case_ unresolved-gap 2 "" base-2d.toml --set resolution.spacing=0.00045 --set "cell.size=[0.00405,0.00405]"
+# An acoustic time-step factor 16x the default: the run must stop with a diagnosis.
+case_ dt-too-large 3 "" base-2d.toml --set numerics.cfl=4 --set numerics.particles=moving
+# Touching spheres (0.5236): fluid trapped at the contacts; stable and bounded.
+case_ touching-spheres 0 "r['final']['max_density_deviation'] < 0.05 and r['permeability']['k_darcy_m2'] > 0" base-3d.toml
+if [ $reduced = 0 ]; then
+  # Re ~ 10-100 with moving particles: bounded; the summary reports Re.
+  case_ high-reynolds 0 "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
+  # 10^5 steps at rest: no drift of mass, energy or mean density.
+  case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
+  # Fine resolution (the paper's 0.1 mm): 40 particles per diameter.
+  case_ fine-40-per-diameter 0 "abs(r['permeability']['relative_error']) < 0.02" base-2d.toml --set resolution.per_diameter=40
+fi
+echo "$failures failed"
+[ "$failures" -eq 0 ]

@@ -71,7 +71,20 @@ set_tests_properties(${POREPH_BACKEND}.cli.darcy_fit PROPERTIES
 add_test(NAME ${POREPH_BACKEND}.cli.convergence
          COMMAND ${POREPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --per-diameter 6,8
                  --set run.end_time=0.03 -o ${RUNS}/convergence --overwrite)
-set_tests_properties(${POREPH_BACKEND}.cli.convergence PROPERTIES PASS_REGULAR_EXPRESSION "\n +8 +784 +[0-9]+")
+set_tests_properties(${POREPH_BACKEND}.cli.convergence PROPERTIES PASS_REGULAR_EXPRESSION "\n +8 +784 +[0-9]+"
+                     FIXTURES_SETUP convergence)
+set_tests_properties(${POREPH_BACKEND}.cli.darcy_fit PROPERTIES FIXTURES_SETUP darcy)
+# The plotting script on the workflows' output (PNG files written).
+foreach(kind convergence darcy)
+  add_test(NAME ${POREPH_BACKEND}.cli.plot_${kind}
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py ${kind} ${RUNS}/${kind})
+  set_tests_properties(${POREPH_BACKEND}.cli.plot_${kind} PROPERTIES FIXTURES_REQUIRED ${kind}
+                       PASS_REGULAR_EXPRESSION "${kind}.png")
+endforeach()
+add_test(NAME ${POREPH_BACKEND}.cli.plot_timeseries
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py timeseries ${RUNS}/smoke)
+set_tests_properties(${POREPH_BACKEND}.cli.plot_timeseries PROPERTIES FIXTURES_REQUIRED smoke_run
+                     PASS_REGULAR_EXPRESSION "timeseries.png")
 add_test(NAME ${POREPH_BACKEND}.cli.steady_stop
          COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.end_time=1.0
                  --set run.steady_tolerance=0.01 --set run.steady_window=0.02 -o ${RUNS}/steady --overwrite)

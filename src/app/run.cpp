@@ -140,7 +140,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   const SolidSpec* grain = nullptr;
   for (const auto& sp : s.solids)
     if (sp.kind == SolidSpec::Sphere && !grain) grain = &sp;
-  const bool planes = grain && g > 0;
+  const bool planes = s.plane_velocities && grain && g > 0;
   const double downstream = s.body_force[axis] < 0 ? -1.0 : 1.0;
   const double plane_centre = planes ? grain->centre[axis] : 0.0;
   const double plane_below = planes ? plane_centre + downstream * (0.5 * grain->diameter + s.dx) : 0.0;
@@ -272,7 +272,29 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << to_string(s.viscosity) << "\",\n    \"cfl\": " << s.cfl << ", \"viscous_number\": " << solver.viscous_number()
     << ", \"force_number\": " << s.force_number << ", \"density_bound\": " << s.density_bound
     << ", \"end_time_s\": " << s.t_end << ", \"steady_tolerance\": " << s.steady_tolerance
-    << ", \"steady_window_s\": " << window << ", \"steady_method\": " << json_string(s.steady_method) << "\n  },\n"
+    << ", \"steady_window_s\": " << window << ", \"steady_method\": " << json_string(s.steady_method)
+    << ",\n    \"particles\": \"" << (s.fixed_particles ? "fixed" : "moving") << "\", \"grain_volume\": \""
+    << (s.matched_grain_volume ? "matched" : "inside")
+    << "\", \"viscous_constant\": " << solver.model().viscosity.coeff / (2 * s.mu)
+    << ", \"eta2_over_h2\": " << s.eta2_ratio << ", \"repulsion_strength_m2_per_s2\": " << solver.model().repulsion.strength
+    << ", \"skin\": " << s.skin_ratio << ", \"reorder\": " << (s.reorder ? "true" : "false") << ", \"traversal\": \""
+    << (s.traversal == Traversal::Team ? "team" : "range") << "\",\n    \"initial\": " << json_string(s.initial)
+    << ", \"initial_amplitude_m_per_s\": " << s.initial_amplitude << ", \"max_steps\": " << s.max_steps
+    << ", \"guard_interval\": " << s.guard_interval << ", \"sample_interval_s\": " << sample_dt
+    << ", \"snapshot_interval_s\": " << s.snapshot_interval << ", \"plane_velocities\": " << (planes ? "true" : "false")
+    << ",\n    \"solids\": [";
+  for (std::size_t i = 0; i < s.solids.size(); ++i) {
+    const auto& sp = s.solids[i];
+    j << (i ? ", " : "") << "{";
+    if (sp.kind == SolidSpec::Sphere)
+      j << "\"grain\": true, \"diameter_m\": " << sp.diameter << ", \"centre_m\": [" << sp.centre[0] << ", "
+        << sp.centre[1] << ", " << sp.centre[2] << "]";
+    else
+      j << "\"wall_axis\": " << sp.axis << ", \"from_m\": " << sp.lo << ", \"to_m\": " << sp.hi
+        << ", \"velocity_m_per_s\": [" << sp.velocity[0] << ", " << sp.velocity[1] << ", " << sp.velocity[2] << "]";
+    j << "}";
+  }
+  j << "]\n  },\n"
     << "  \"particles\": {\"fluid\": " << solver.fluid_count() << ", \"solid\": " << solver.solid_count()
     << "},\n  \"steps\": " << result.steps << ", \"simulated_time_s\": " << result.simulated_time
     << ", \"wall_time_s\": " << result.wall_time << ", \"particle_steps_per_s\": " << throughput

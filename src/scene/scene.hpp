@@ -77,6 +77,7 @@ struct Scene {
   // Output
   double sample_interval = 0.0;    // time-series row every this many s; 0: 200 rows per run
   double snapshot_interval = 0.0;  // particle snapshot every this many s; 0: none
+  bool plane_velocities = false;   // sample the paper's two plane averages
 };
 
 }  // namespace poresph

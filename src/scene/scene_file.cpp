@@ -83,6 +83,9 @@ const std::vector<Key>& schema() {
       {"run.guard_interval", "integer", "", "20", "Steps between checks for fluid particles inside solids."},
       {"output.sample_interval", "number", "s", "end_time / 200", "Interval of the time-series rows."},
       {"output.snapshot_interval", "number", "s", "0 (none)", "Interval of HDF5 particle snapshots."},
+      {"output.plane_velocities", "boolean", "", "false",
+       "Sample the paper's plane averages (slabs one spacing thick through the first grain's centre and one spacing "
+       "below it) into the time series."},
   };
   return keys;
 }
@@ -448,6 +451,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
         r.choice(n, "run.steady_method", std::map<std::string, std::string>{{"fit", "fit"}, {"plain", "plain"}});
   if (auto n = get("output", "sample_interval")) s.sample_interval = positive(n, "output.sample_interval");
   if (auto n = get("output", "snapshot_interval")) s.snapshot_interval = positive(n, "output.snapshot_interval");
+  if (auto n = get("output", "plane_velocities")) s.plane_velocities = r.boolean(n, "output.plane_velocities");
 
   validate_scene(s, path);
   return s;

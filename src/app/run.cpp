@@ -276,8 +276,9 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << ",\n    \"particles\": \"" << (s.fixed_particles ? "fixed" : "moving") << "\", \"grain_volume\": \""
     << (s.matched_grain_volume ? "matched" : "inside")
     << "\", \"viscous_constant\": " << solver.model().viscosity.coeff / (2 * s.mu)
-    << ", \"eta2_over_h2\": " << s.eta2_ratio << ", \"repulsion_strength_m2_per_s2\": " << solver.model().repulsion.strength
-    << ", \"skin\": " << s.skin_ratio << ", \"reorder\": " << (s.reorder ? "true" : "false") << ", \"traversal\": \""
+    << ", \"eta2_over_h2\": " << s.eta2_ratio
+    << ", \"repulsion_strength_m2_per_s2\": " << solver.model().repulsion.strength << ", \"skin\": " << s.skin_ratio
+    << ", \"reorder\": " << (s.reorder ? "true" : "false") << ", \"traversal\": \""
     << (s.traversal == Traversal::Team ? "team" : "range") << "\",\n    \"initial\": " << json_string(s.initial)
     << ", \"initial_amplitude_m_per_s\": " << s.initial_amplitude << ", \"max_steps\": " << s.max_steps
     << ", \"guard_interval\": " << s.guard_interval << ", \"sample_interval_s\": " << sample_dt

@@ -56,8 +56,8 @@ struct Scene {
   double eta2_ratio = 0.01;  // eta^2 / h^2
   double lj_strength = 0.0;  // paper walls: D [m^2/s^2]; 0 selects c^2
   // dt = min(cfl h/(c+|v|max), visc_number h^2/nu, force_number sqrt(h/|a|max));
-  // visc_number 0 selects 0.125 (Morris) or 0.125/3 (Cleary, whose grad div v
-  // term triples the diffusivity of compression modes).
+  // visc_number 0 selects 0.0625 (Morris) or 0.0625/3 (Cleary): half the
+  // measured stability limits.
   double cfl = 0.25, visc_number = 0.0, force_number = 0.25;
   double density_bound = 0.05;  // stop when max |rho/rho0 - 1| exceeds it
   double skin_ratio = 0.1;      // neighbour skin / support radius

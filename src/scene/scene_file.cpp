@@ -65,7 +65,7 @@ const std::vector<Key>& schema() {
       {"numerics.eta2_over_h2", "number", "", "0.01", "Regularisation eta^2 / h^2 of the viscous term."},
       {"numerics.repulsion_strength", "number", "m^2/s^2", "c^2", "Strength D of the paper wall model's repulsion."},
       {"numerics.cfl", "number", "", "0.25", "Acoustic time-step factor: dt <= cfl h / (c + |v|max)."},
-      {"numerics.viscous_number", "number", "", "0.125 (morris), 0.0417 (cleary)",
+      {"numerics.viscous_number", "number", "", "0.0625 (morris), 0.0208 (cleary)",
        "Viscous time-step factor: dt <= viscous_number h^2 / nu."},
       {"numerics.force_number", "number", "", "0.25", "Force time-step factor: dt <= force_number sqrt(h / |a|max)."},
       {"numerics.density_bound", "number", "", "0.05", "Stop the run when max |rho / rho0 - 1| exceeds it."},
@@ -444,7 +444,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   s.t_end = positive(end, "run.end_time");
   if (auto n = get("run", "max_steps")) s.max_steps = r.integer(n, "run.max_steps");
   if (auto n = get("run", "guard_interval")) s.guard_interval = static_cast<int>(r.integer(n, "run.guard_interval"));
-  if (auto n = get("run", "steady_tolerance")) s.steady_tolerance = positive(n, "run.steady_tolerance");
+  if (auto n = get("run", "steady_tolerance")) {
+    s.steady_tolerance = r.number(n, "run.steady_tolerance");
+    if (s.steady_tolerance < 0) r.error("run.steady_tolerance", "expected a value >= 0 (0: off)");
+  }
   if (auto n = get("run", "steady_window")) s.steady_window = positive(n, "run.steady_window");
   if (auto n = get("run", "steady_method"))
     s.steady_method =

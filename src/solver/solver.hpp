@@ -67,7 +67,10 @@ class Solver {
   std::pair<double, DtLimiter> choose_dt() const;
   double viscous_number() const {
     if (scene_.visc_number > 0.0) return scene_.visc_number;
-    return scene_.viscosity == ViscosityForm::Cleary ? 0.125 / 3.0 : 0.125;
+    // Half of the measured stability limits (cases/stress/stability_map.py:
+    // 0.165 Morris, 0.050 Cleary, whose grad div v term triples the
+    // diffusivity of compression modes).
+    return scene_.viscosity == ViscosityForm::Cleary ? 0.0625 / 3.0 : 0.0625;
   }
   // Throws InstabilityError if a fluid particle lies inside a solid.
   void check_penetration() const;

@@ -4,6 +4,7 @@
 #   run [CASE.toml]  builds the OpenMP configuration and runs a case
 #   test             builds Serial and OpenMP and runs the whole suite on each
 #   throughput       a few seconds of the performance harness (OpenMP): per-step throughput
+#   cuda-build       compiles the CUDA configuration (CUDA 11.8 + Kokkos 3.4 for sm_80), no GPU needed
 # Safe to repeat: nothing is downloaded or rebuilt that is already there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,8 +33,14 @@ case "$mode" in
     ./build/openmp/perf/poresph_bench --benchmark_min_time=0.2 \
       --benchmark_filter='BM_Step<3>/22/0/1|BM_Step<2>/316/0/1|BM_ForceKernel<3>/46/0/1|BM_ForceKernel<2>/316/0/1'
     ;;
+  cuda-build)
+    Kokkos_ROOT=$(bash cmake/provide-kokkos-cuda.sh)
+    export Kokkos_ROOT NVCC_WRAPPER_DEFAULT_COMPILER=g++-11 PATH=/usr/bin:$PATH
+    cmake --preset cuda >/dev/null
+    cmake --build --preset cuda
+    ;;
   *)
-    echo "usage: bash cmake/bootstrap.sh run [CASE.toml] | test | throughput" >&2
+    echo "usage: bash cmake/bootstrap.sh run [CASE.toml] | test | throughput | cuda-build" >&2
     exit 2
     ;;
 esac

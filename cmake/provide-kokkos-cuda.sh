@@ -29,6 +29,8 @@ src=$(ls -d "$work"/*/packages/kokkos)
 # nvcc_wrapper's default arch (sm_35) is rejected by CUDA 11.8; the arch comes from Kokkos_ARCH_AMPERE80.
 sed -i 's/^default_arch="sm_35"/default_arch="sm_80"/' "$src/bin/nvcc_wrapper"
 export NVCC_WRAPPER_DEFAULT_COMPILER=g++-11
+# Debian's CUDA 11.8 in /usr/bin, ahead of any other nvcc (13.x cannot build Kokkos 3.4).
+export PATH=/usr/bin:$PATH
 echo "poresph: building Kokkos (CUDA) into $prefix" >&2
 cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
   -DCMAKE_CXX_COMPILER="$src/bin/nvcc_wrapper" -DCMAKE_CXX_STANDARD=17 \

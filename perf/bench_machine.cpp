@@ -48,6 +48,7 @@ static void BM_FMA(benchmark::State& state) {
     space.fence();
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  state.counters["flops_per_s"] = benchmark::Counter(2.0 * 8 * iters * n, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["flops_per_s"] =
+      benchmark::Counter(2.0 * 8 * iters * n, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_FMA)->UseManualTime()->Unit(benchmark::kMillisecond);

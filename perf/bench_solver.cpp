@@ -44,14 +44,14 @@ double count_pairs(const BenchSolver<D>& solver) {
   const auto box = solver.box();
   const double support2 = solver.model().support2;
   Kokkos::View<long*, MemorySpace> count("pairs", p.n);
-  for_each_particle(solver.space(), "bench::pairs", solver.cells(), Traversal::Range,
-                    KOKKOS_LAMBDA(const int i, const int c) {
-                      long k = 0;
-                      view.for_each_neighbor(c, [&](const int j) {
-                        if (j != i && norm2(box.separation(load<D>(p.x, i), load<D>(p.x, j))) < support2) ++k;
-                      });
-                      count(i) = k;
-                    });
+  for_each_particle(
+      solver.space(), "bench::pairs", solver.cells(), Traversal::Range, KOKKOS_LAMBDA(const int i, const int c) {
+        long k = 0;
+        view.for_each_neighbor(c, [&](const int j) {
+          if (j != i && norm2(box.separation(load<D>(p.x, i), load<D>(p.x, j))) < support2) ++k;
+        });
+        count(i) = k;
+      });
   long total = 0;
   Kokkos::parallel_reduce(
       "bench::sum", Kokkos::RangePolicy<ExecutionSpace>(0, p.n), KOKKOS_LAMBDA(const int i, long& t) { t += count(i); },

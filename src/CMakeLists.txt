@@ -17,3 +17,10 @@ target_compile_options(poresph_lib PRIVATE -Wall -Wextra)
 add_executable(poresph app/main.cpp app/run.cpp app/workflows.cpp)
 target_link_libraries(poresph PRIVATE poresph::poresph CLI11::CLI11)
 target_compile_options(poresph PRIVATE -Wall -Wextra)
+
+# Host-only sources (no Kokkos): with Kokkos' nvcc_wrapper they are compiled
+# by the host compiler alone, which toml++ needs.
+if(_backend STREQUAL "CUDA")
+  set_source_files_properties(scene/scene_file.cpp io/output.cpp analysis/references.cpp analysis/steady_state.cpp
+                              PROPERTIES COMPILE_OPTIONS --host-only)
+endif()

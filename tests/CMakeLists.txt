@@ -14,7 +14,8 @@ add_executable(poresph_tests
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(poresph_tests TEST_PREFIX "${POREPH_BACKEND}." DISCOVERY_TIMEOUT 60)
+# Discovery runs the binary: at test time (PRE_TEST), so a CUDA build compiles on a machine without a GPU.
+gtest_discover_tests(poresph_tests TEST_PREFIX "${POREPH_BACKEND}." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 # Regression tests of the real executable (CabanaPD style): the smoke case,
 # output read back by h5py, and bad input rejected with one line and exit 2.
@@ -89,11 +90,11 @@ add_test(NAME ${POREPH_BACKEND}.cli.steady_stop
          COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.end_time=1.0
                  --set run.steady_tolerance=0.01 --set run.steady_window=0.02 -o ${RUNS}/steady --overwrite)
 set_tests_properties(${POREPH_BACKEND}.cli.steady_stop PROPERTIES PASS_REGULAR_EXPRESSION "smoke: steady on")
-# A run driven unstable (acoustic factor 16x the default) stops with exit 3,
+# A run driven unstable (acoustic and viscous dt factors far too large) stops with exit 3,
 # a one-line diagnosis and a final snapshot of the failing state.
 add_test(NAME ${POREPH_BACKEND}.cli.unstable_diagnosis
          COMMAND ${CLI_DIR}/expect.sh 3 "unstable run stopped at step [0-9]+, t = .*density deviation .* exceeds the bound.*particle [0-9]+ \\(fluid\\) at"
-                 ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.cfl=4 -o ${RUNS}/unstable --overwrite --quiet)
+                 ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.cfl=4 --set numerics.viscous_number=1 -o ${RUNS}/unstable --overwrite --quiet)
 add_test(NAME ${POREPH_BACKEND}.cli.unstable_snapshot
          COMMAND /usr/bin/python3 -c "import json,h5py,sys; r=json.load(open(sys.argv[1]+'/result.json')); assert r['status']=='unstable' and 'permeability' not in r; f=h5py.File(sys.argv[1]+'/snapshot_000001.h5'); assert f.attrs['step']==r['steps'], (f.attrs['step'], r['steps']); print('final snapshot at step', r['steps'])" ${RUNS}/unstable)
 set_tests_properties(${POREPH_BACKEND}.cli.unstable_snapshot PROPERTIES DEPENDS ${POREPH_BACKEND}.cli.unstable_diagnosis)

@@ -111,13 +111,11 @@ TEST(Neighbors, WrapFarOutside) {
   }
 }
 
-TEST(Neighbors, ReorderKeepsFieldsWithTheirParticle) {
+// A scrambled but reproducible state: every field a function of the index.
+static void fill_scrambled(const Particles<3, MemorySpace>& p, const PeriodicBox<3>& box) {
   constexpr int D = 3;
-  const int n = 2000;
-  PeriodicBox<D> box{{{1.0, 0.8, 0.6}}};
-  Particles<D, MemorySpace> p(n);
   Kokkos::parallel_for(
-      "test::fill", Kokkos::RangePolicy<ExecutionSpace>(0, n), KOKKOS_LAMBDA(const int i) {
+      "test::fill", Kokkos::RangePolicy<ExecutionSpace>(0, p.n), KOKKOS_LAMBDA(const int i) {
         // A scrambled but reproducible position per particle.
         const unsigned h = 2654435761u * static_cast<unsigned>(i + 1);
         for (int d = 0; d < D; ++d) p.x(i, d) = box.length[d] * ((h >> (8 * d)) % 1000) / 1000.0;
@@ -133,6 +131,14 @@ TEST(Neighbors, ReorderKeepsFieldsWithTheirParticle) {
         p.type(i) = i % 3 == 0 ? Solid : Fluid;
         p.id(i) = i;
       });
+}
+
+TEST(Neighbors, ReorderKeepsFieldsWithTheirParticle) {
+  constexpr int D = 3;
+  const int n = 2000;
+  PeriodicBox<D> box{{{1.0, 0.8, 0.6}}};
+  Particles<D, MemorySpace> p(n);
+  fill_scrambled(p, box);
   auto x0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
   CellList<D, ExecutionSpace> cells(box, 0.1);
   cells.build(ExecutionSpace(), p.x);

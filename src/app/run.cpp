@@ -234,8 +234,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   result.fluid = solver.fluid_count();
   const double throughput = double(result.particles) * result.steps / result.wall_time;
   // An unstable run measured nothing: no permeability is reported for it.
-  const Permeability k =
-      result.exit_code == 0 ? permeability<D>(s, stats, solver.fluid_count(), solver.solid_count()) : Permeability{};
+  Permeability k;
+  if (result.exit_code == 0) k = permeability<D>(s, stats, solver.fluid_count(), solver.solid_count());
   // The steady value: the fit's extrapolation, else the last window's mean.
   const bool fitted =
       s.steady_tolerance > 0 && s.steady_method == "fit" && steady.fit().valid && result.status == "steady";

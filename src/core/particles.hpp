@@ -10,12 +10,36 @@
 // those within one support radius of fluid are ever read in the pair loops.
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "core/vec.hpp"
 
 namespace poresph {
 
 enum ParticleType : std::uint8_t { Fluid = 0, Solid = 1 };
+
+// out(i) = in(perm(i)), row by row, for 1D and (n x D) Views.
+template <class V, class PermView>
+struct PermutedCopy {
+  V in, out;
+  PermView perm;
+  template <class W = V>
+  KOKKOS_INLINE_FUNCTION std::enable_if_t<unsigned(W::rank) == 1> operator()(const int i) const {
+    out(i) = in(perm(i));
+  }
+  template <class W = V>
+  KOKKOS_INLINE_FUNCTION std::enable_if_t<unsigned(W::rank) == 2> operator()(const int i) const {
+    for (std::size_t k = 0; k < in.extent(1); ++k) out(i, k) = in(perm(i), k);
+  }
+};
+
+template <class ExecSpace, class V, class PermView>
+void permute_field(const ExecSpace& space, V& field, const PermView& perm) {
+  V out(Kokkos::view_alloc(Kokkos::WithoutInitializing, field.label()), field.extent(0));
+  Kokkos::parallel_for("poresph::permute", Kokkos::RangePolicy<ExecSpace>(space, 0, field.extent(0)),
+                       PermutedCopy<V, PermView>{field, out, perm});
+  field = out;
+}
 
 template <int D, class MemSpace>
 struct Particles {
@@ -63,22 +87,6 @@ struct Particles {
     permute_field(space, p, perm);
     permute_field(space, type, perm);
     permute_field(space, id, perm);
-  }
-
- private:
-  template <class ExecSpace, class V, class PermView>
-  static void permute_field(const ExecSpace& space, V& field_ref, const PermView& perm) {
-    const V field = field_ref;
-    V out(Kokkos::view_alloc(Kokkos::WithoutInitializing, field.label()), field.extent(0));
-    Kokkos::parallel_for(
-        "poresph::permute", Kokkos::RangePolicy<ExecSpace>(space, 0, field.extent(0)), KOKKOS_LAMBDA(const int i) {
-          if constexpr (unsigned(V::rank) == 1) {
-            out(i) = field(perm(i));
-          } else {
-            for (int k = 0; k < D; ++k) out(i, k) = field(perm(i), k);
-          }
-        });
-    field_ref = out;
   }
 };
 

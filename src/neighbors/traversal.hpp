@@ -6,10 +6,9 @@
 #include <string>
 
 #include "neighbors/cell_list.hpp"
+#include "scene/options.hpp"
 
 namespace poresph {
-
-enum class Traversal { Team, Range };
 
 template <int D, class ExecSpace, class Body>
 void for_each_particle(const ExecSpace& space, const std::string& label, const CellList<D, ExecSpace>& cells,

@@ -1,6 +1,7 @@
 #pragma once
 // The fluid models as small device structs, kept apart from the loops.
 #include "core/vec.hpp"
+#include "scene/options.hpp"
 
 namespace poresph {
 
@@ -19,8 +20,6 @@ struct TaitEOS {
     return s > 0.0 ? rho0 * compat::pow(s, 1.0 / 7.0) : 0.0;
   }
 };
-
-enum class ViscosityForm { Cleary, Morris };
 
 // Viscous acceleration on a from b, for a uniform dynamic viscosity mu.
 //  Cleary (paper eq 6): m_b xi 4 mu_a mu_b / (rho_a rho_b (mu_a + mu_b))

@@ -5,10 +5,9 @@
 // and is written as a polynomial in q = r/h, so grad_factor has no 1/r
 // singularity. Normalisations from Monaghan (2005) and Dehnen & Aly (2012).
 #include "core/compat.hpp"
+#include "scene/options.hpp"
 
 namespace poresph {
-
-enum class KernelType { CubicSpline, WendlandC2, Quintic };
 
 template <int D>
 KOKKOS_INLINE_FUNCTION double hpow(double h) {

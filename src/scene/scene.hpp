@@ -5,13 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "neighbors/traversal.hpp"
-#include "physics/fluid.hpp"
-#include "physics/smoothing_kernels.hpp"
+#include "scene/options.hpp"
 
 namespace poresph {
-
-enum class WallModel { Paper, Dummy };
 
 // A solid region filled with stationary SPH particles on the fluid lattice.
 struct SolidSpec {

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "solver/geometry.hpp"
+#include "solver/lattice_count.hpp"
 
 namespace poresph {
 
@@ -497,7 +497,7 @@ void validate_scene(const Scene& s, const std::string& origin) {
   if (s.initial == "taylor_green" && s.dim != 2) error("fluid.initial", "taylor_green needs dimension 2");
   int fluid = 0;
   try {
-    fluid = s.dim == 2 ? build_lattice<2>(s).fluid : build_lattice<3>(s).fluid;
+    fluid = lattice_fluid_count(s);
   } catch (const std::invalid_argument& e) {
     error("resolution.spacing", e.what());
   }

@@ -4,6 +4,7 @@
 #include "core/particles.hpp"
 #include "neighbors/cell_list.hpp"
 #include "physics/fluid.hpp"
+#include "physics/smoothing_kernels.hpp"
 #include "scene/scene.hpp"
 
 namespace poresph {

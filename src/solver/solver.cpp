@@ -1,3 +1,4 @@
+#include "solver/lattice_count.hpp"
 #include "solver/solver_impl.hpp"
 
 namespace poresph {
@@ -14,6 +15,10 @@ const char* to_string(DtLimiter l) {
       return "end time";
   }
   return "?";
+}
+
+int lattice_fluid_count(const Scene& scene) {
+  return scene.dim == 2 ? build_lattice<2>(scene).fluid : build_lattice<3>(scene).fluid;
 }
 
 template class Solver<2, CubicSpline<2>>;

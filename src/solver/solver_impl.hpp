@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "solver/solver.hpp"
+#include "solver/update_kernels.hpp"
 
 namespace poresph {
 
@@ -116,16 +117,9 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
   evaluate_forces();
 
   // Speeds and accelerations of the initial state set the first time step.
-  const auto pv = p_;
   double v2 = 0.0, a2 = 0.0;
-  Kokkos::parallel_reduce(
-      "poresph::initial_state", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
-      KOKKOS_LAMBDA(const int i, double& vm, double& am) {
-        if (pv.type(i) != Fluid) return;
-        vm = compat::max(vm, norm2(load<D>(pv.v, i)));
-        am = compat::max(am, norm2(load<D>(pv.a, i)));
-      },
-      Kokkos::Max<double>(v2), Kokkos::Max<double>(a2));
+  Kokkos::parallel_reduce("poresph::initial_state", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
+                          SpeedAndAcceleration<D, memory_space>{p_}, Kokkos::Max<double>(v2), Kokkos::Max<double>(a2));
   info_.v_max = std::sqrt(v2);
   info_.a_max = std::sqrt(a2);
 }
@@ -169,49 +163,18 @@ std::pair<double, DtLimiter> Solver<D, Kernel, ExecSpace>::choose_dt() const {
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::half_drift_and_predict(double dt) {
-  const auto p = p_;
-  const auto box = model_.box;
-  const auto eos = model_.eos;
-  const bool moving = !scene_.fixed_particles;
-  Kokkos::parallel_for(
-      "poresph::predict", Kokkos::RangePolicy<ExecSpace>(space_, 0, p.n), KOKKOS_LAMBDA(const int i) {
-        if (p.type(i) != Fluid) return;
-        const Vec<D> v = load<D>(p.v, i);
-        store<D>(p.v_start, i, v);
-        if (moving) store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
-        store<D>(p.v, i, v + (0.5 * dt) * load<D>(p.a, i));
-        p.rho_start(i) = p.rho(i);
-        p.rho(i) += 0.5 * dt * p.drho(i);
-        p.p(i) = eos.pressure(p.rho(i));
-      });
+  Kokkos::parallel_for("poresph::predict", Kokkos::RangePolicy<ExecSpace>(space_, 0, p_.n),
+                       PredictHalfStep<D, memory_space>{p_, model_.box, model_.eos, dt, !scene_.fixed_particles});
 }
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::finish_step(double dt) {
-  const auto p = p_;
-  const auto box = model_.box;
-  const auto eos = model_.eos;
   double v2 = 0.0, a2 = 0.0, dev = 0.0;
   int bad = 0;
   const bool moving = !scene_.fixed_particles;
-  Kokkos::parallel_reduce(
-      "poresph::correct", Kokkos::RangePolicy<ExecSpace>(space_, 0, p.n),
-      KOKKOS_LAMBDA(const int i, double& vm, double& am, double& dm, int& nonfinite) {
-        if (p.type(i) != Fluid) return;
-        const Vec<D> a = load<D>(p.a, i);
-        const Vec<D> v = load<D>(p.v_start, i) + dt * a;
-        store<D>(p.v, i, v);
-        if (moving) store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
-        const double rho = p.rho_start(i) + dt * p.drho(i);
-        p.rho(i) = rho;
-        p.p(i) = eos.pressure(rho);
-        const double v2i = norm2(v), a2i = norm2(a);
-        if (!compat::isfinite(v2i) || !compat::isfinite(a2i) || !compat::isfinite(rho)) ++nonfinite;
-        vm = compat::max(vm, v2i);
-        am = compat::max(am, a2i);
-        dm = compat::max(dm, compat::fabs(rho * eos.inv_rho0 - 1.0));
-      },
-      Kokkos::Max<double>(v2), Kokkos::Max<double>(a2), Kokkos::Max<double>(dev), Kokkos::Sum<int>(bad));
+  Kokkos::parallel_reduce("poresph::correct", Kokkos::RangePolicy<ExecSpace>(space_, 0, p_.n),
+                          FinishStep<D, memory_space>{p_, model_.box, model_.eos, dt, moving}, Kokkos::Max<double>(v2),
+                          Kokkos::Max<double>(a2), Kokkos::Max<double>(dev), Kokkos::Sum<int>(bad));
   info_.v_max = std::sqrt(v2);
   info_.a_max = std::sqrt(a2);
   info_.density_deviation = dev;
@@ -242,25 +205,11 @@ void Solver<D, Kernel, ExecSpace>::step(double dt_cap) {
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::check_penetration() const {
   if (shapes_.extent(0) == 0) return;
-  const auto p = p_;
-  const auto shapes = shapes_;
-  const auto box = model_.box;
-  const int nshapes = static_cast<int>(shapes.extent(0));
   // A fluid particle deeper than half a spacing has crossed the first solid layer.
-  const double limit = -0.5 * scene_.dx;
   int inside = 0;
-  Kokkos::parallel_reduce(
-      "poresph::penetration_guard", Kokkos::RangePolicy<ExecSpace>(space_, 0, p.n),
-      KOKKOS_LAMBDA(const int i, int& count) {
-        if (p.type(i) != Fluid) return;
-        const Vec<D> x = load<D>(p.x, i);
-        for (int s = 0; s < nshapes; ++s)
-          if (shapes(s).signed_distance(x, box) < limit) {
-            ++count;
-            return;
-          }
-      },
-      Kokkos::Sum<int>(inside));
+  Kokkos::parallel_reduce("poresph::penetration_guard", Kokkos::RangePolicy<ExecSpace>(space_, 0, p_.n),
+                          PenetrationCount<D, memory_space>{p_, shapes_, model_.box, -0.5 * scene_.dx},
+                          Kokkos::Sum<int>(inside));
   if (inside > 0) fail(std::to_string(inside) + " fluid particle(s) inside a solid", -3);
 }
 

@@ -1,0 +1,13 @@
+#pragma once
+// The method choices a scene makes, free of Kokkos so that host-only code
+// (the scene parser) can use them.
+
+namespace poresph {
+
+enum class KernelType { CubicSpline, WendlandC2, Quintic };
+enum class ViscosityForm { Cleary, Morris };
+enum class WallModel { Paper, Dummy };
+// The particle loop of the pair kernels: a team per cell, or a range over particles.
+enum class Traversal { Team, Range };
+
+}  // namespace poresph

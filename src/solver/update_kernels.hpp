@@ -1,0 +1,87 @@
+#pragma once
+// The per-particle kernels of the integrator and the guards, as functors (so
+// that no device lambda lives in a class's private or constructor scope,
+// which CUDA's extended lambdas forbid).
+#include "core/box.hpp"
+#include "core/particles.hpp"
+#include "physics/fluid.hpp"
+#include "solver/geometry.hpp"
+
+namespace poresph {
+
+// First half step: x += dt/2 v (moving particles), v += dt/2 a, rho += dt/2 drho.
+template <int D, class Mem>
+struct PredictHalfStep {
+  Particles<D, Mem> p;
+  PeriodicBox<D> box;
+  TaitEOS eos;
+  double dt;
+  bool moving;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    if (p.type(i) != Fluid) return;
+    const Vec<D> v = load<D>(p.v, i);
+    store<D>(p.v_start, i, v);
+    if (moving) store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
+    store<D>(p.v, i, v + (0.5 * dt) * load<D>(p.a, i));
+    p.rho_start(i) = p.rho(i);
+    p.rho(i) += 0.5 * dt * p.drho(i);
+    p.p(i) = eos.pressure(p.rho(i));
+  }
+};
+
+// Second half: v = v_n + dt a, rho = rho_n + dt drho, x += dt/2 v; reduces
+// max |v|^2, max |a|^2, max |rho/rho0 - 1| and the count of non-finite values.
+template <int D, class Mem>
+struct FinishStep {
+  Particles<D, Mem> p;
+  PeriodicBox<D> box;
+  TaitEOS eos;
+  double dt;
+  bool moving;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, double& vm, double& am, double& dm, int& nonfinite) const {
+    if (p.type(i) != Fluid) return;
+    const Vec<D> a = load<D>(p.a, i);
+    const Vec<D> v = load<D>(p.v_start, i) + dt * a;
+    store<D>(p.v, i, v);
+    if (moving) store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
+    const double rho = p.rho_start(i) + dt * p.drho(i);
+    p.rho(i) = rho;
+    p.p(i) = eos.pressure(rho);
+    const double v2 = norm2(v), a2 = norm2(a);
+    if (!compat::isfinite(v2) || !compat::isfinite(a2) || !compat::isfinite(rho)) ++nonfinite;
+    vm = compat::max(vm, v2);
+    am = compat::max(am, a2);
+    dm = compat::max(dm, compat::fabs(rho * eos.inv_rho0 - 1.0));
+  }
+};
+
+// Max |v|^2 and |a|^2 over the fluid (the first time step).
+template <int D, class Mem>
+struct SpeedAndAcceleration {
+  Particles<D, Mem> p;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, double& vm, double& am) const {
+    if (p.type(i) != Fluid) return;
+    vm = compat::max(vm, norm2(load<D>(p.v, i)));
+    am = compat::max(am, norm2(load<D>(p.a, i)));
+  }
+};
+
+// Counts fluid particles deeper than `limit` (negative) inside any solid.
+template <int D, class Mem>
+struct PenetrationCount {
+  Particles<D, Mem> p;
+  Kokkos::View<Shape<D>*, Mem> shapes;
+  PeriodicBox<D> box;
+  double limit;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, int& count) const {
+    if (p.type(i) != Fluid) return;
+    const Vec<D> x = load<D>(p.x, i);
+    for (int s = 0; s < static_cast<int>(shapes.extent(0)); ++s)
+      if (shapes(s).signed_distance(x, box) < limit) {
+        ++count;
+        return;
+      }
+  }
+};
+
+}  // namespace poresph

@@ -21,11 +21,7 @@ if ! command -v /usr/bin/nvcc >/dev/null || ! command -v g++-11 >/dev/null; then
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-bash "$(dirname "$0")/provide-kokkos.sh" >/dev/null  # makes sure the deb-src entry exists
-echo "poresph: fetching the trilinos source for Kokkos 3.4.01" >&2
-(cd "$work" && apt-get source --download-only -qq trilinos >/dev/null 2>&1)
-tar -xf "$(ls "$work"/trilinos_*.orig.tar.* | head -1)" -C "$work" --wildcards '*/packages/kokkos/*'
-src=$(ls -d "$work"/*/packages/kokkos)
+src=$(bash "$(dirname "$0")/kokkos-source.sh" "$work")
 # nvcc_wrapper's default arch (sm_35) is rejected by CUDA 11.8; the arch comes from Kokkos_ARCH_AMPERE80.
 sed -i 's/^default_arch="sm_35"/default_arch="sm_80"/' "$src/bin/nvcc_wrapper"
 export NVCC_WRAPPER_DEFAULT_COMPILER=g++-11

@@ -9,24 +9,9 @@ set -euo pipefail
 prefix=${1:-${POREPH_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/poresph}/kokkos-3.4.01-serial-openmp}
 if [ -f "$prefix/.complete" ]; then echo "$prefix"; exit 0; fi
 
-sudo=""
-[ "$(id -u)" -ne 0 ] && sudo="sudo"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-
-# apt-get source needs a deb-src entry for bookworm main.
-if ! grep -rqs '^Types:.*deb-src\|^deb-src' /etc/apt/sources.list /etc/apt/sources.list.d/; then
-  echo "poresph: adding a deb-src entry for bookworm main" >&2
-  printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' |
-    $sudo tee /etc/apt/sources.list.d/poresph-src.sources >/dev/null
-  $sudo apt-get update -qq
-fi
-
-echo "poresph: fetching the trilinos source for Kokkos 3.4.01" >&2
-(cd "$work" && apt-get source --download-only -qq trilinos >/dev/null)
-tarball=$(ls "$work"/trilinos_*.orig.tar.* | head -1)
-tar -xf "$tarball" -C "$work" --wildcards '*/packages/kokkos/*'
-src=$(ls -d "$work"/*/packages/kokkos)
+src=$(bash "$(dirname "$0")/kokkos-source.sh" "$work")
 
 echo "poresph: building Kokkos into $prefix" >&2
 cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \

@@ -1,6 +1,7 @@
 // Solver benchmarks on a periodic cell with one grain at solid fraction 0.2
 // (h = 1.3 dx, Wendland C2, dummy walls), about 1e4, 1e5 and 1e6 particles.
-// Arguments: particles per side, traversal (0 team, 1 range), reorder (0/1).
+// Arguments: particles per side, traversal (0 team, 1 range), reorder (0/1),
+// neighbour search (0 Verlet list, 1 cell stencil).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -13,7 +14,7 @@ using namespace poresph;
 
 namespace {
 
-Scene bench_scene(int dim, int n, bool range, bool reorder, bool grain = true) {
+Scene bench_scene(int dim, int n, bool range, bool reorder, bool cells, bool grain = true) {
   Scene s;
   s.dim = dim;
   const double L = 1e-2;
@@ -29,6 +30,7 @@ Scene bench_scene(int dim, int n, bool range, bool reorder, bool grain = true) {
   s.body_force[dim - 1] = -9.8;
   s.traversal = range ? Traversal::Range : Traversal::Team;
   s.reorder = reorder;
+  s.neighbors = cells ? NeighborSearch::Cells : NeighborSearch::Verlet;
   s.t_end = 1.0;
   return s;
 }
@@ -77,14 +79,13 @@ void counters(benchmark::State& state, const BenchSolver<D>& solver, double pair
   state.counters["particle_steps_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["pairs_per_s"] = benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["neighbours_per_particle"] = pairs / n;
-  // Particle state (4 D + 4 doubles, type, id) plus cell-list indices (2 ints).
-  state.counters["bytes_per_particle"] = (4 * D + 4) * 8 + 1 + 4 + 2 * 4;
+  state.counters["bytes_per_particle"] = double(solver.memory_bytes()) / n;
   state.counters["threads"] = ExecutionSpace().concurrency();
 }
 
 template <int D>
 void BM_ForceKernel(benchmark::State& state) {
-  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2)));
+  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
   const double pairs = count_pairs(solver);
   timed(state, solver.space(), [&] { solver.evaluate_forces(); });
   counters(state, solver, pairs);
@@ -92,14 +93,14 @@ void BM_ForceKernel(benchmark::State& state) {
 
 template <int D>
 void BM_Binning(benchmark::State& state) {
-  BenchSolver<D> solver(bench_scene(D, state.range(0), false, state.range(2)));
+  BenchSolver<D> solver(bench_scene(D, state.range(0), false, state.range(2), state.range(3)));
   timed(state, solver.space(), [&] { solver.rebuild_neighbors(); });
   counters(state, solver, count_pairs(solver));
 }
 
 template <int D>
 void BM_Step(benchmark::State& state) {
-  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2)));
+  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
   const double pairs = count_pairs(solver);
   timed(state, solver.space(), [&] { solver.step(); });
   counters(state, solver, pairs);
@@ -109,7 +110,7 @@ void BM_Step(benchmark::State& state) {
 // The same scene without its grain: no wall kernel, no wall branches.
 template <int D>
 void BM_StepGrainFree(benchmark::State& state) {
-  BenchSolver<D> solver(bench_scene(D, state.range(0), false, true, false));
+  BenchSolver<D> solver(bench_scene(D, state.range(0), false, true, false, false));
   const double pairs = count_pairs(solver);
   timed(state, solver.space(), [&] { solver.step(); });
   counters(state, solver, pairs);
@@ -117,13 +118,14 @@ void BM_StepGrainFree(benchmark::State& state) {
 
 // Sizes ~1e4, 1e5, 1e6 particles.
 void sizes3(benchmark::internal::Benchmark* b) {
-  for (int n : {22, 46, 100}) b->Args({n, 0, 1});
-  for (int n : {46}) b->Args({n, 1, 1})->Args({n, 0, 0});  // range traversal; unordered
+  for (int n : {22, 46, 100}) b->Args({n, 0, 1, 0});
+  // Range traversal; unordered particles; the cell stencil instead of the list.
+  for (int n : {46}) b->Args({n, 1, 1, 0})->Args({n, 0, 0, 0})->Args({n, 0, 1, 1});
   b->UseManualTime()->Unit(benchmark::kMillisecond);
 }
 void sizes2(benchmark::internal::Benchmark* b) {
-  for (int n : {100, 316, 1000}) b->Args({n, 0, 1});
-  for (int n : {316}) b->Args({n, 1, 1})->Args({n, 0, 0});
+  for (int n : {100, 316, 1000}) b->Args({n, 0, 1, 0});
+  for (int n : {316}) b->Args({n, 1, 1, 0})->Args({n, 0, 0, 0})->Args({n, 0, 1, 1});
   b->UseManualTime()->Unit(benchmark::kMillisecond);
 }
 
@@ -135,5 +137,5 @@ BENCHMARK_TEMPLATE(BM_Binning, 3)->Apply(sizes3);
 BENCHMARK_TEMPLATE(BM_Binning, 2)->Apply(sizes2);
 BENCHMARK_TEMPLATE(BM_Step, 3)->Apply(sizes3);
 BENCHMARK_TEMPLATE(BM_Step, 2)->Apply(sizes2);
-BENCHMARK_TEMPLATE(BM_StepGrainFree, 3)->Args({46, 0, 1})->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_StepGrainFree, 2)->Args({316, 0, 1})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_StepGrainFree, 3)->Args({46, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_StepGrainFree, 2)->Args({316, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);

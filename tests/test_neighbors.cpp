@@ -10,6 +10,7 @@
 #include "core/config.hpp"
 #include "core/particles.hpp"
 #include "neighbors/traversal.hpp"
+#include "neighbors/verlet_list.hpp"
 
 using namespace poresph;
 
@@ -69,6 +70,36 @@ std::set<Pair> cell_search(const std::vector<Vec<D>>& xs, const PeriodicBox<D>& 
   return pairs;
 }
 
+struct KeepAll {
+  KOKKOS_INLINE_FUNCTION bool operator()(int, int) const { return true; }
+};
+
+// The same pairs from a Verlet list of radius r built on cells of bin_radius.
+template <int D>
+std::set<Pair> verlet_search(const std::vector<Vec<D>>& xs, const PeriodicBox<D>& box, double r, double bin_radius) {
+  const int n = static_cast<int>(xs.size());
+  Kokkos::View<double* [D], MemorySpace> x("x", n);
+  auto xh = Kokkos::create_mirror_view(x);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) xh(i, d) = xs[i][d];
+  Kokkos::deep_copy(x, xh);
+  CellList<D, ExecutionSpace> cells(box, bin_radius);
+  cells.build(ExecutionSpace(), x);
+  VerletList<D, ExecutionSpace> list;
+  // Built twice: the first grows the rows from nothing, the second reuses them.
+  for (int pass = 0; pass < 2; ++pass) list.build(ExecutionSpace(), cells, x, box, r, KeepAll{});
+  const auto view = list.view();
+  auto ch = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view.counts);
+  auto nh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view.neighbors);
+  std::set<Pair> pairs;
+  long total = 0;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < ch(i); ++k, ++total) pairs.emplace(i, nh(i, k), norm2(box.separation(xs[i], xs[nh(i, k)])));
+  EXPECT_EQ(total, static_cast<long>(pairs.size())) << "a pair was listed twice";
+  EXPECT_EQ(total, list.entries());
+  return pairs;
+}
+
 template <int D>
 void check_against_brute_force(const Vec<D>& lengths, int n, double r, double bin_radius, unsigned seed) {
   PeriodicBox<D> box{lengths};
@@ -83,6 +114,8 @@ void check_against_brute_force(const Vec<D>& lengths, int n, double r, double bi
     EXPECT_EQ(got, expected) << "traversal " << (t == Traversal::Team ? "team" : "range") << ": " << got.size()
                              << " pairs, brute force " << expected.size();
   }
+  const auto listed = verlet_search<D>(x, box, r, bin_radius);
+  EXPECT_EQ(listed, expected) << "Verlet list: " << listed.size() << " pairs, brute force " << expected.size();
 }
 
 }  // namespace

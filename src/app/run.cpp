@@ -279,11 +279,12 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << ", \"eta2_over_h2\": " << s.eta2_ratio
     << ", \"repulsion_strength_m2_per_s2\": " << solver.model().repulsion.strength << ", \"skin\": " << s.skin_ratio
     << ", \"reorder\": " << (s.reorder ? "true" : "false") << ", \"traversal\": \""
-    << (s.traversal == Traversal::Team ? "team" : "range") << "\",\n    \"initial\": " << json_string(s.initial)
-    << ", \"initial_amplitude_m_per_s\": " << s.initial_amplitude << ", \"max_steps\": " << s.max_steps
-    << ", \"guard_interval\": " << s.guard_interval << ", \"sample_interval_s\": " << sample_dt
-    << ", \"snapshot_interval_s\": " << s.snapshot_interval << ", \"plane_velocities\": " << (planes ? "true" : "false")
-    << ",\n    \"solids\": [";
+    << (s.traversal == Traversal::Team ? "team" : "range") << "\", \"neighbors\": \""
+    << (s.neighbors == NeighborSearch::Verlet ? "verlet" : "cells")
+    << "\",\n    \"initial\": " << json_string(s.initial) << ", \"initial_amplitude_m_per_s\": " << s.initial_amplitude
+    << ", \"max_steps\": " << s.max_steps << ", \"guard_interval\": " << s.guard_interval
+    << ", \"sample_interval_s\": " << sample_dt << ", \"snapshot_interval_s\": " << s.snapshot_interval
+    << ", \"plane_velocities\": " << (planes ? "true" : "false") << ",\n    \"solids\": [";
   for (std::size_t i = 0; i < s.solids.size(); ++i) {
     const auto& sp = s.solids[i];
     j << (i ? ", " : "") << "{";

@@ -20,7 +20,7 @@ struct PeriodicBox {
   }
 
   // Minimum-image separation a - b for positions already inside the box.
-  KOKKOS_INLINE_FUNCTION Vec<D> separation(const Vec<D>& a, const Vec<D>& b) const {
+  KOKKOS_FORCEINLINE_FUNCTION Vec<D> separation(const Vec<D>& a, const Vec<D>& b) const {
     Vec<D> r;
     for (int d = 0; d < D; ++d) {
       const double L = length[d];

@@ -40,6 +40,20 @@ KOKKOS_INLINE_FUNCTION constexpr T max(T a, T b) {
 }
 constexpr double pi = 3.14159265358979323846;
 
+}  // namespace compat
+
+// Not a Kokkos difference but a compiler one: GCC does not inline the large
+// pair lambdas into the neighbour loops by itself, which keeps the
+// accumulators in memory and costs about half the pair throughput on CPUs.
+// nvcc inlines device lambdas anyway, so the attribute is for host compilers.
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__CUDACC__)
+#define POREPH_INLINE_LAMBDA __attribute__((always_inline))
+#else
+#define POREPH_INLINE_LAMBDA
+#endif
+
+namespace compat {
+
 // Initialisation with pass-through of Kokkos' own command-line arguments
 // (InitializationSettings appeared in 3.7; argc/argv works everywhere).
 inline void initialize(int& argc, char* argv[]) { Kokkos::initialize(argc, argv); }

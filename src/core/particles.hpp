@@ -18,6 +18,12 @@ namespace poresph {
 
 enum ParticleType : std::uint8_t { Fluid = 0, Solid = 1 };
 
+// Bytes a View holds.
+template <class V>
+std::size_t bytes_of(const V& v) {
+  return v.span() * sizeof(typename V::value_type);
+}
+
 // out(i) = in(perm(i)), row by row, for 1D and (n x D) Views.
 template <class V, class PermView>
 struct PermutedCopy {
@@ -56,6 +62,9 @@ struct Particles {
   scalar_view rho_start;  // density at the start of the step
   scalar_view drho;       // density rate [kg/m^3/s]
   scalar_view p;          // pressure [Pa]
+  // Derived from rho and p by set_state, so that the pair loops divide less.
+  scalar_view inv_rho;      // 1 / rho [m^3/kg]
+  scalar_view p_over_rho2;  // p / rho^2 [m^5/(kg s^2)]
   Kokkos::View<std::uint8_t*, MemSpace> type;
   Kokkos::View<int*, MemSpace> id;  // index at creation; survives reordering
 
@@ -70,8 +79,23 @@ struct Particles {
     rho_start = scalar_view(alloc("rho_start"), n);
     drho = scalar_view(alloc("drho"), n);
     p = scalar_view(alloc("p"), n);
+    inv_rho = scalar_view(alloc("inv_rho"), n);
+    p_over_rho2 = scalar_view(alloc("p_over_rho2"), n);
     type = decltype(type)(alloc("type"), n);
     id = decltype(id)(alloc("id"), n);
+  }
+
+  // Density and pressure of particle i, with the fields derived from them.
+  KOKKOS_INLINE_FUNCTION void set_state(const int i, const double density, const double pressure) const {
+    rho(i) = density;
+    p(i) = pressure;
+    inv_rho(i) = 1.0 / density;
+    p_over_rho2(i) = pressure / (density * density);
+  }
+
+  std::size_t memory_bytes() const {
+    return bytes_of(x) + bytes_of(v) + bytes_of(v_start) + bytes_of(a) + bytes_of(rho) + bytes_of(rho_start) +
+           bytes_of(drho) + bytes_of(p) + bytes_of(inv_rho) + bytes_of(p_over_rho2) + bytes_of(type) + bytes_of(id);
   }
 
   // Applies old -> new order new_field(i) = old_field(perm(i)) to every field.
@@ -85,6 +109,8 @@ struct Particles {
     permute_field(space, rho_start, perm);
     permute_field(space, drho, perm);
     permute_field(space, p, perm);
+    permute_field(space, inv_rho, perm);
+    permute_field(space, p_over_rho2, perm);
     permute_field(space, type, perm);
     permute_field(space, id, perm);
   }

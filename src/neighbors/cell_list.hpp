@@ -67,7 +67,7 @@ struct CellListView {
   // Calls f(j) for every particle j binned in cell `cell` or a cell adjacent to
   // it, each exactly once (the particle itself included).
   template <class F>
-  KOKKOS_INLINE_FUNCTION void for_each_neighbor(int cell, F&& f) const {
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbor(int cell, F&& f) const {
     int idx[D];
     grid.coords(cell, idx);
     const int count = grid.neighbor_count();
@@ -76,6 +76,11 @@ struct CellListView {
       const int end = offsets(c + 1);
       for (int s = offsets(c); s < end; ++s) f(particles(s));
     }
+  }
+  // The interface the pair kernels share with VerletListView.
+  template <class F>
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbor_of(int /*i*/, int cell, F&& f) const {
+    for_each_neighbor(cell, f);
   }
 };
 
@@ -107,6 +112,9 @@ class CellList {
   // Particles of cell c are particles()(offsets()(c)) .. particles()(offsets()(c+1)-1).
   const index_view& offsets() const { return offsets_; }
   const index_view& particles() const { return particles_; }
+  std::size_t memory_bytes() const {
+    return (offsets_.span() + cursor_.span() + particles_.span() + cell_id_.span()) * sizeof(int);
+  }
   // The cell each particle was binned into at the last build.
   const index_view& cell_of_particle() const { return cell_id_; }
 

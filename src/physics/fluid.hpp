@@ -33,9 +33,9 @@ struct Viscosity {
   ViscosityForm form;
   double coeff;  // Cleary: 2 xi mu; Morris: 2 mu
   double eta2;   // eta^2 [m^2]
-  KOKKOS_INLINE_FUNCTION Vec<D> accel(double m_b, double rho_a, double rho_b, const Vec<D>& v_ab, const Vec<D>& r_ab,
-                                      double r2, double grad_factor) const {
-    const double s = m_b * coeff / (rho_a * rho_b * (r2 + eta2)) * grad_factor;
+  KOKKOS_FORCEINLINE_FUNCTION Vec<D> accel(double m_b, double inv_rho_a, double inv_rho_b, const Vec<D>& v_ab,
+                                           const Vec<D>& r_ab, double r2, double grad_factor) const {
+    const double s = m_b * coeff * inv_rho_a * inv_rho_b / (r2 + eta2) * grad_factor;
     if (form == ViscosityForm::Cleary) return (s * dot(v_ab, r_ab)) * r_ab;
     return (s * r2) * v_ab;
   }
@@ -48,7 +48,7 @@ template <int D>
 struct RepulsiveWall {
   double strength;  // D [m^2/s^2]
   double r0;        // cut-off, the particle spacing [m]
-  KOKKOS_INLINE_FUNCTION Vec<D> accel(const Vec<D>& r_ab, double r2) const {
+  KOKKOS_FORCEINLINE_FUNCTION Vec<D> accel(const Vec<D>& r_ab, double r2) const {
     if (r2 >= r0 * r0) return Vec<D>::zero();
     const double s2 = r0 * r0 / r2;
     const double s4 = s2 * s2;

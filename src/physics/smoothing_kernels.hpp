@@ -33,7 +33,7 @@ struct CubicSpline {
     }
     return 0.0;
   }
-  KOKKOS_INLINE_FUNCTION double grad_factor(double r) const {
+  KOKKOS_FORCEINLINE_FUNCTION double grad_factor(double r) const {
     const double q = r * inv_h;
     if (q < 1.0) return f_norm * (-3.0 + 2.25 * q);
     if (q < 2.0) {
@@ -60,7 +60,7 @@ struct WendlandC2 {
     const double t = 1.0 - 0.5 * q;
     return w_norm * t * t * t * t * (2.0 * q + 1.0);
   }
-  KOKKOS_INLINE_FUNCTION double grad_factor(double r) const {
+  KOKKOS_FORCEINLINE_FUNCTION double grad_factor(double r) const {
     const double q = r * inv_h;
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
@@ -84,7 +84,7 @@ struct Quintic {
     const double q = r * inv_h;
     return w_norm * (p5(3.0 - q) - 6.0 * p5(2.0 - q) + 15.0 * p5(1.0 - q));
   }
-  KOKKOS_INLINE_FUNCTION double grad_factor(double r) const {
+  KOKKOS_FORCEINLINE_FUNCTION double grad_factor(double r) const {
     const double q = r * inv_h;
     if (q >= 3.0) return 0.0;
     // For q < 1 the bracket vanishes at q = 0 like q; expand to avoid 0/0.

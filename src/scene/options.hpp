@@ -9,5 +9,7 @@ enum class ViscosityForm { Cleary, Morris };
 enum class WallModel { Paper, Dummy };
 // The particle loop of the pair kernels: a team per cell, or a range over particles.
 enum class Traversal { Team, Range };
+// Where the pair kernels find neighbours: a Verlet list, or the cell stencil.
+enum class NeighborSearch { Verlet, Cells };
 
 }  // namespace poresph

@@ -59,6 +59,7 @@ struct Scene {
   double skin_ratio = 0.1;      // neighbour skin / support radius
   bool reorder = true;          // sort particles by cell at each rebuild
   Traversal traversal = Traversal::Team;
+  NeighborSearch neighbors = NeighborSearch::Verlet;
 
   // Run control
   double t_end = 0.0;       // simulated time [s]

@@ -72,6 +72,8 @@ const std::vector<Key>& schema() {
       {"numerics.skin", "number", "", "0.1", "Neighbour-list skin as a fraction of the support radius."},
       {"numerics.reorder", "boolean", "", "true", "Sort particles by cell at each neighbour rebuild."},
       {"numerics.traversal", "string", "", "team", "Pair-loop policy: team (a team per cell) or range."},
+      {"numerics.neighbors", "string", "", "verlet",
+       "Neighbour search of the pair loops: verlet (a list, rebuilt when a particle has moved skin/2) or cells."},
       {"run.end_time", "number", "s", "required", "Simulated time to run."},
       {"run.max_steps", "integer", "", "0 (none)", "Stop after this many steps."},
       {"run.steady_tolerance", "number", "", "0 (off)",
@@ -438,6 +440,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto n = get("numerics", "traversal"))
     s.traversal = r.choice(n, "numerics.traversal",
                            std::map<std::string, Traversal>{{"team", Traversal::Team}, {"range", Traversal::Range}});
+  if (auto n = get("numerics", "neighbors"))
+    s.neighbors = r.choice(
+        n, "numerics.neighbors",
+        std::map<std::string, NeighborSearch>{{"verlet", NeighborSearch::Verlet}, {"cells", NeighborSearch::Cells}});
 
   const auto* end = get("run", "end_time");
   if (!end) r.error("run.end_time", "missing (expected the simulated time in s)");

@@ -1,5 +1,6 @@
 #pragma once
-// The pair kernels, as functors called once per particle with its cell.
+// The pair kernels, as functors called once per particle with its cell;
+// Neighbors is a CellListView or a VerletListView.
 #include "core/box.hpp"
 #include "core/particles.hpp"
 #include "neighbors/cell_list.hpp"
@@ -22,44 +23,55 @@ struct SphModel {
   Vec<D> g;         // body force per unit mass [m/s^2]
 };
 
+// Which pairs the Verlet list keeps: every neighbour of a fluid particle, and
+// the fluid neighbours of a solid one when the wall state needs them.
+template <class Mem>
+struct KeepPair {
+  Kokkos::View<std::uint8_t*, Mem> type;
+  bool solid_rows;
+  KOKKOS_INLINE_FUNCTION bool operator()(const int i, const int j) const {
+    return type(i) == Fluid || (solid_rows && type(j) == Fluid);
+  }
+};
+
 // Continuity (eq 4) and momentum (eq 6) for every fluid particle, fused in one
 // pass over the neighbours. WithSolids = false compiles out every wall branch.
-template <int D, class Kernel, class Mem, bool WithSolids>
+template <int D, class Kernel, class Mem, class Neighbors, bool WithSolids>
 struct DensityMomentum {
   SphModel<D, Kernel> model;
-  CellListView<D, Mem> cells;
+  Neighbors nbrs;
   Particles<D, Mem> p;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, const int cell) const {
     if (WithSolids && p.type(i) != Fluid) return;
     const Vec<D> xi = load<D>(p.x, i);
     const Vec<D> vi = load<D>(p.v, i);
-    const double rhoi = p.rho(i);
-    const double pi_rho2 = p.p(i) / (rhoi * rhoi);
+    const double inv_rhoi = p.inv_rho(i);
+    const double pi_rho2 = p.p_over_rho2(i);
     Vec<D> acc = Vec<D>::zero();
     double drho = 0.0;
-    cells.for_each_neighbor(cell, [&](const int j) {
+    nbrs.for_each_neighbor_of(i, cell, [&](const int j) POREPH_INLINE_LAMBDA {
       if (j == i) return;
       const Vec<D> r = model.box.separation(xi, load<D>(p.x, j));
       const double r2 = norm2(r);
       if (r2 >= model.support2) return;
       const double f = model.kernel.grad_factor(compat::sqrt(r2));
-      const double rhoj = p.rho(j);
+      const double inv_rhoj = p.inv_rho(j);
       const Vec<D> vij = vi - load<D>(p.v, j);
       if (!WithSolids || p.type(j) == Fluid) {
         drho += model.mass * dot(vij, r) * f;
-        acc -= (model.mass * (pi_rho2 + p.p(j) / (rhoj * rhoj)) * f) * r;
-        acc += model.viscosity.accel(model.mass, rhoi, rhoj, vij, r, r2, f);
+        acc -= (model.mass * (pi_rho2 + p.p_over_rho2(j)) * f) * r;
+        acc += model.viscosity.accel(model.mass, inv_rhoi, inv_rhoj, vij, r, r2, f);
       } else if (model.wall == WallModel::Paper) {
         // No pressure term and no density coupling: repulsion plus no-slip shear.
-        acc += model.viscosity.accel(model.mass, rhoi, rhoj, vij, r, r2, f);
+        acc += model.viscosity.accel(model.mass, inv_rhoi, inv_rhoj, vij, r, r2, f);
         acc += model.repulsion.accel(r, r2);
       } else {
         // Dummy particles: extrapolated pressure and mirrored velocity in the
         // momentum equation, the wall's own velocity in the continuity equation.
         drho += model.mass * dot(vi - load<D>(p.v_start, j), r) * f;
-        acc -= (model.mass * (pi_rho2 + p.p(j) / (rhoj * rhoj)) * f) * r;
-        acc += model.viscosity.accel(model.mass, rhoi, rhoj, vij, r, r2, f);
+        acc -= (model.mass * (pi_rho2 + p.p_over_rho2(j)) * f) * r;
+        acc += model.viscosity.accel(model.mass, inv_rhoi, inv_rhoj, vij, r, r2, f);
       }
     });
     store<D>(p.a, i, acc + model.g);
@@ -70,10 +82,10 @@ struct DensityMomentum {
 // Adami, Hu & Adams (2012) dummy particles: pressure extrapolated from the
 // fluid neighbours with the body-force term, density from the inverse equation
 // of state, and the velocity mirrored, 2 v_wall - v_fluid, for no-slip.
-template <int D, class Kernel, class Mem>
+template <int D, class Kernel, class Mem, class Neighbors>
 struct DummyWallState {
   SphModel<D, Kernel> model;
-  CellListView<D, Mem> cells;
+  Neighbors nbrs;
   Particles<D, Mem> p;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, const int cell) const {
@@ -81,7 +93,7 @@ struct DummyWallState {
     const Vec<D> xi = load<D>(p.x, i);
     double sum_w = 0.0, sum_pw = 0.0;
     Vec<D> sum_rho_r_w = Vec<D>::zero(), sum_v_w = Vec<D>::zero();
-    cells.for_each_neighbor(cell, [&](const int j) {
+    nbrs.for_each_neighbor_of(i, cell, [&](const int j) POREPH_INLINE_LAMBDA {
       if (p.type(j) != Fluid) return;
       const Vec<D> r = model.box.separation(xi, load<D>(p.x, j));
       const double r2 = norm2(r);
@@ -96,12 +108,10 @@ struct DummyWallState {
     if (sum_w > 0.0) {
       // Tension beyond -p0/2 would map to a near-zero density: clamp it.
       const double pw = compat::max((sum_pw + dot(model.g, sum_rho_r_w)) / sum_w, -0.5 * model.eos.p0);
-      p.p(i) = pw;
-      p.rho(i) = model.eos.density(pw);
+      p.set_state(i, model.eos.density(pw), pw);
       store<D>(p.v, i, 2.0 * v_wall - (1.0 / sum_w) * sum_v_w);
     } else {
-      p.p(i) = 0.0;
-      p.rho(i) = model.eos.rho0;
+      p.set_state(i, model.eos.rho0, 0.0);
       store<D>(p.v, i, v_wall);
     }
   }

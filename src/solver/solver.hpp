@@ -16,6 +16,7 @@
 
 #include "core/config.hpp"
 #include "neighbors/traversal.hpp"
+#include "neighbors/verlet_list.hpp"
 #include "solver/geometry.hpp"
 #include "solver/interactions.hpp"
 
@@ -55,6 +56,8 @@ class Solver {
   const particles_type& particles() const { return p_; }
   const ExecSpace& space() const { return space_; }
   const CellList<D, ExecSpace>& cells() const { return *cells_; }
+  // Built only when the scene uses NeighborSearch::Verlet.
+  const VerletList<D, ExecSpace>& verlet_list() const { return verlet_; }
   int fluid_count() const { return nfluid_; }
   int solid_count() const { return nsolid_; }
   double time() const { return time_; }
@@ -74,6 +77,8 @@ class Solver {
   }
   // Throws InstabilityError if a fluid particle lies inside a solid.
   void check_penetration() const;
+  // Bytes of device memory held: particle fields and neighbour structures.
+  std::size_t memory_bytes() const;
   // Kernel launches of the wall extrapolation so far (zero without solids).
   long wall_kernel_launches() const { return wall_launches_; }
 
@@ -84,6 +89,8 @@ class Solver {
   void rebuild_neighbors();
 
  private:
+  template <class Neighbors>
+  void evaluate_forces(const Neighbors& nbrs);
   void half_drift_and_predict(double dt);
   void finish_step(double dt);
   [[noreturn]] void fail(const std::string& what, int particle) const;
@@ -93,6 +100,7 @@ class Solver {
   SphModel<D, Kernel> model_;
   particles_type p_;
   std::unique_ptr<CellList<D, ExecSpace>> cells_;
+  VerletList<D, ExecSpace> verlet_;
   Kokkos::View<Shape<D>*, memory_space> shapes_;
   int nfluid_ = 0, nsolid_ = 0;
   double time_ = 0.0;

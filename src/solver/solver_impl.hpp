@@ -105,6 +105,8 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
   Kokkos::deep_copy(p_.p, pr);
   Kokkos::deep_copy(p_.type, type);
   Kokkos::deep_copy(p_.id, id);
+  Kokkos::parallel_for("poresph::derive_state", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
+                       DeriveState<D, memory_space>{p_});
 
   shapes_ = Kokkos::View<Shape<D>*, memory_space>("poresph::shapes", scene.solids.size());
   auto shapes = Kokkos::create_mirror_view(shapes_);
@@ -131,23 +133,40 @@ void Solver<D, Kernel, ExecSpace>::rebuild_neighbors() {
     p_.permute(space_, cells_->particles());
     cells_->set_cell_ordered(space_);
   }
+  if (scene_.neighbors == NeighborSearch::Verlet)
+    verlet_.build(space_, *cells_, p_.x, model_.box, support() + skin_,
+                  KeepPair<memory_space>{p_.type, model_.wall == WallModel::Dummy});
   drift_since_build_ = 0.0;
   ++rebuilds_;
 }
 
 template <int D, class Kernel, class ExecSpace>
-void Solver<D, Kernel, ExecSpace>::evaluate_forces() {
+template <class Neighbors>
+void Solver<D, Kernel, ExecSpace>::evaluate_forces(const Neighbors& nbrs) {
   if (nsolid_ > 0 && model_.wall == WallModel::Dummy) {
     for_each_particle(space_, "poresph::dummy_wall_state", *cells_, scene_.traversal,
-                      DummyWallState<D, Kernel, memory_space>{model_, cells_->view(), p_});
+                      DummyWallState<D, Kernel, memory_space, Neighbors>{model_, nbrs, p_});
     ++wall_launches_;
   }
   if (nsolid_ > 0)
     for_each_particle(space_, "poresph::density_momentum", *cells_, scene_.traversal,
-                      DensityMomentum<D, Kernel, memory_space, true>{model_, cells_->view(), p_});
+                      DensityMomentum<D, Kernel, memory_space, Neighbors, true>{model_, nbrs, p_});
   else
     for_each_particle(space_, "poresph::density_momentum", *cells_, scene_.traversal,
-                      DensityMomentum<D, Kernel, memory_space, false>{model_, cells_->view(), p_});
+                      DensityMomentum<D, Kernel, memory_space, Neighbors, false>{model_, nbrs, p_});
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::evaluate_forces() {
+  if (scene_.neighbors == NeighborSearch::Verlet)
+    evaluate_forces(verlet_.view());
+  else
+    evaluate_forces(cells_->view());
+}
+
+template <int D, class Kernel, class ExecSpace>
+std::size_t Solver<D, Kernel, ExecSpace>::memory_bytes() const {
+  return p_.memory_bytes() + cells_->memory_bytes() + verlet_.memory_bytes();
 }
 
 template <int D, class Kernel, class ExecSpace>

@@ -9,6 +9,13 @@
 
 namespace poresph {
 
+// Fills the fields derived from rho and p (the initial state).
+template <int D, class Mem>
+struct DeriveState {
+  Particles<D, Mem> p;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const { p.set_state(i, p.rho(i), p.p(i)); }
+};
+
 // First half step: x += dt/2 v (moving particles), v += dt/2 a, rho += dt/2 drho.
 template <int D, class Mem>
 struct PredictHalfStep {
@@ -24,8 +31,8 @@ struct PredictHalfStep {
     if (moving) store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
     store<D>(p.v, i, v + (0.5 * dt) * load<D>(p.a, i));
     p.rho_start(i) = p.rho(i);
-    p.rho(i) += 0.5 * dt * p.drho(i);
-    p.p(i) = eos.pressure(p.rho(i));
+    const double rho = p.rho(i) + 0.5 * dt * p.drho(i);
+    p.set_state(i, rho, eos.pressure(rho));
   }
 };
 
@@ -45,8 +52,7 @@ struct FinishStep {
     store<D>(p.v, i, v);
     if (moving) store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
     const double rho = p.rho_start(i) + dt * p.drho(i);
-    p.rho(i) = rho;
-    p.p(i) = eos.pressure(rho);
+    p.set_state(i, rho, eos.pressure(rho));
     const double v2 = norm2(v), a2 = norm2(a);
     if (!compat::isfinite(v2) || !compat::isfinite(a2) || !compat::isfinite(rho)) ++nonfinite;
     vm = compat::max(vm, v2);

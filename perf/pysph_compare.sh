@@ -3,8 +3,9 @@
 # lattice of cylinders, 100 x 100 particles, transport-velocity scheme):
 # the same number of steps in one invocation, both on this machine's cores.
 #   usage: perf/pysph_compare.sh [STEPS]   (default 500; run from the repository root)
-# PySPH's time is its own "Run took" (setup and Cython compilation excluded);
-# poresph's is its whole wall time, setup included, so the ratio is conservative.
+# PySPH's time is its own "Run took" (the integration loop: set-up and Cython
+# compilation excluded); poresph's like-for-like time is its loop_time_s, and
+# its whole wall time (set-up included) gives a second, conservative ratio.
 set -euo pipefail
 steps=${1:-500}
 threads=$(nproc)
@@ -24,14 +25,14 @@ build=build/openmp
 [ -x $build/src/poresph ] || { cmake --preset openmp >/dev/null && cmake --build --preset openmp >/dev/null; }
 OMP_PROC_BIND=spread OMP_PLACES=threads $build/src/poresph run cases/lattice-cylinders-pysph.toml \
   --set run.max_steps="$steps" -o "$work/poresph" --quiet >/dev/null 2>&1
-poresph_s=$(/usr/bin/python3 -c "import json; print(json.load(open('$work/poresph/result.json'))['wall_time_s'])")
+read -r poresph_s poresph_wall < <(/usr/bin/python3 -c "import json; r = json.load(open('$work/poresph/result.json')); print(r['loop_time_s'], r['wall_time_s'])")
 
-/usr/bin/python3 - "$steps" "$pysph_s" "$poresph_s" "$threads" <<'PY'
+/usr/bin/python3 - "$steps" "$pysph_s" "$poresph_s" "$threads" "$poresph_wall" <<'PY'
 import sys
-steps, pysph, poresph, threads = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
+steps, pysph, poresph, threads, wall = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), sys.argv[4], float(sys.argv[5])
 n = 10000  # 100 x 100 lattice: fluid + solid particles in both codes
 print(f"lattice_cylinders, {steps} steps, {n} particles, {threads} OpenMP threads")
 print(f"  PySPH 1.0b1 (TVF, --openmp): {pysph:8.3f} s  {1e3 * pysph / steps:7.2f} ms/step  {n * steps / pysph:.3g} particle-steps/s")
 print(f"  poresph (OpenMP):            {poresph:8.3f} s  {1e3 * poresph / steps:7.2f} ms/step  {n * steps / poresph:.3g} particle-steps/s")
-print(f"  throughput ratio poresph / PySPH: {pysph / poresph:.2f}")
+print(f"  throughput ratio poresph / PySPH: {pysph / poresph:.2f} (loops); {pysph / wall:.2f} with poresph's set-up included")
 PY

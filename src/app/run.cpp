@@ -189,6 +189,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   RunResult result;
   result.status = "completed";
   std::string diagnosis;
+  const auto loop_start = Clock::now();
   try {
     while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps)) {
       if (solver.time() >= next_sample * (1 - 1e-12)) {
@@ -228,6 +229,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   if (progress) std::fprintf(stderr, "\n");
   series.close();
   result.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.loop_time = std::chrono::duration<double>(Clock::now() - loop_start).count();
   result.steps = solver.steps();
   result.simulated_time = solver.time();
   result.particles = solver.particles().n;
@@ -299,7 +301,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   j << "]\n  },\n"
     << "  \"particles\": {\"fluid\": " << solver.fluid_count() << ", \"solid\": " << solver.solid_count()
     << "},\n  \"steps\": " << result.steps << ", \"simulated_time_s\": " << result.simulated_time
-    << ", \"wall_time_s\": " << result.wall_time << ", \"particle_steps_per_s\": " << throughput
+    << ", \"wall_time_s\": " << result.wall_time << ", \"loop_time_s\": " << result.loop_time << ", \"particle_steps_per_s\": " << throughput
     << ", \"neighbour_rebuilds\": " << solver.rebuilds()
     << ",\n  \"final\": {\"kinetic_energy_J\": " << stats.kinetic_energy
     << ", \"max_density_deviation\": " << solver.last_step().density_deviation << ", \"mean_velocity_m_per_s\": ["

@@ -19,7 +19,8 @@ struct RunResult {
   std::string status;  // completed, steady, unstable
   long steps = 0;
   double simulated_time = 0.0;  // [s]
-  double wall_time = 0.0;       // [s]
+  double wall_time = 0.0;       // [s], set-up included
+  double loop_time = 0.0;       // [s], the time-stepping loop alone
   int particles = 0, fluid = 0;
   double body_force = 0.0;          // |F_b| [m/s^2]
   double superficial = 0.0;         // U_s along F_b [m/s] (steady estimate when stopped at steady state)

@@ -4,10 +4,14 @@
   plot.py timeseries RUN_DIR [OUT.png]   velocities and kinetic energy against time (paper Fig. 3b)
   plot.py darcy DIR [OUT.png]            steady U_s against body force with the fit (paper Fig. 4)
   plot.py convergence DIR [OUT.png]      error against run time, log-log
+  plot.py kinetic DIR [OUT.png]          steady kinetic energy against particle size (paper Fig. 2b)
+  plot.py fractions OUT.png RUN_DIR...   k against solid fraction, SPH and exact (paper Fig. 6)
+  plot.py slice RUN_DIR [OUT.png]        velocity on the plane through the grain centre (paper Figs. 3a, 5)
 
 RUN_DIR is a `poresph run` output, DIR a `poresph permeability` or
 `poresph convergence` output. Run with Debian's /usr/bin/python3.
 """
+import glob
 import csv
 import json
 import sys
@@ -72,9 +76,80 @@ def convergence(run, out):
     fig.savefig(out, dpi=150)
 
 
+def kinetic(run, out):
+    data = rows(f"{run}/convergence.csv")
+    dx = [1e3 * float(r["spacing_m"]) for r in data]
+    ke = [float(r["kinetic_energy_J"]) for r in data]
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.plot(dx, ke, "o-")
+    ax.set_xlabel("particle spacing dx [mm]")
+    ax.set_ylabel("kinetic energy at the end [J] (2D: per m of depth)")
+    ax.set_xlim(left=0)
+    fig.tight_layout()
+    fig.savefig(out, dpi=150)
+
+
+# The paper's own SPH permeabilities (Pereira et al., Fig. 6), for comparison.
+PAPER_SPH = [(0.012, 3.4e-5), (0.5236, 1.3e-7)]
+
+
+def fractions(out, runs):
+    res = sorted((json.load(open(f"{r}/result.json")) for r in runs), key=lambda r: r["permeability"]["solid_fraction"])
+    c = [r["permeability"]["solid_fraction"] for r in res]
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.semilogy(c, [r["permeability"]["reference_m2"] for r in res], "s-", mfc="none", label="exact Stokes (" + res[0]["permeability"]["reference_source"].split(" (")[0] + ")")
+    ax.semilogy(c, [r["permeability"]["k_darcy_m2"] for r in res], "o", label="poresph")
+    ax.semilogy(*zip(*PAPER_SPH), "x", ms=9, label="Pereira et al. SPH")
+    ax.set_xlabel("solid fraction")
+    ax.set_ylabel("permeability k [m$^2$]")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out, dpi=150)
+
+
+def slice(run, out):
+    import h5py
+    import numpy as np
+
+    info = json.load(open(f"{run}/result.json"))
+    scene = info["scene"]
+    snaps = sorted(glob.glob(f"{run}/snapshot_*.h5"))
+    if not snaps:
+        sys.exit(f"{run}: no snapshot_*.h5 (set output.snapshot_interval)")
+    f = h5py.File(snaps[-1], "r")
+    x, v, fluid = f["position"][:], f["velocity"][:], f["type"][:].ravel() == 0
+    dim, dx = scene["dimension"], scene["spacing_m"]
+    force = np.array(scene["body_force_m_per_s2"][:3] + [0.0] * (3 - len(scene["body_force_m_per_s2"])))
+    axis = int(np.argmax(abs(force)))
+    centre = scene["solids"][0]["centre_m"] if scene["solids"] else [0.5 * L for L in scene["cell_size_m"]]
+    # In 3D, the plane normal to the first axis other than the flow's, through the grain centre.
+    keep = fluid.copy()
+    shown = [d for d in range(dim) if d != axis][:1] + [axis]
+    if dim == 3:
+        normal = [d for d in range(3) if d != axis][1]
+        keep &= abs(x[:, normal] - centre[normal]) < 0.5 * dx
+    u = v[keep, axis] * np.sign(force[axis])
+    fig, ax = plt.subplots(figsize=(5, 4.5))
+    sc = ax.scatter(1e3 * x[keep, shown[0]], 1e3 * x[keep, shown[1]], c=u, s=max(4.0, 4e4 / max(keep.sum(), 1)),
+                    marker="s", cmap="viridis")
+    fig.colorbar(sc, label="velocity along the body force [m/s]")
+    ax.set_aspect("equal")
+    axes = "xyz"
+    ax.set_xlabel(f"{axes[shown[0]]} [mm]")
+    ax.set_ylabel(f"{axes[shown[1]]} [mm]")
+    ax.set_title(f"t = {f.attrs['time']:.3g} s", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=150)
+
+
 if __name__ == "__main__":
-    if len(sys.argv) < 3 or sys.argv[1] not in ("timeseries", "darcy", "convergence"):
+    kinds = ("timeseries", "darcy", "convergence", "kinetic", "fractions", "slice")
+    if len(sys.argv) < 3 or sys.argv[1] not in kinds:
         sys.exit(__doc__)
+    if sys.argv[1] == "fractions":
+        fractions(sys.argv[2], sys.argv[3:])
+        print(sys.argv[2])
+        sys.exit(0)
     kind, run = sys.argv[1], sys.argv[2]
     out = sys.argv[3] if len(sys.argv) > 3 else f"{run}/{kind}.png"
     globals()[kind](run, out)

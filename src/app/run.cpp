@@ -234,6 +234,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   result.simulated_time = solver.time();
   result.particles = solver.particles().n;
   result.fluid = solver.fluid_count();
+  result.kinetic_energy = stats.kinetic_energy;
   const double throughput = double(result.particles) * result.steps / result.wall_time;
   // An unstable run measured nothing: no permeability is reported for it.
   Permeability k;

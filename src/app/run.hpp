@@ -25,6 +25,7 @@ struct RunResult {
   double body_force = 0.0;          // |F_b| [m/s^2]
   double superficial = 0.0;         // U_s along F_b [m/s] (steady estimate when stopped at steady state)
   double interstitial = 0.0;        // mean fluid velocity along F_b [m/s]
+  double kinetic_energy = 0.0;      // of the fluid at the end [J]
   double reynolds = 0.0;            // rho |u| D / mu with the interstitial velocity and grain diameter
   double k = 0.0;                   // mu U_s / (rho0 |F_b|) [m^2]
   double reference = 0.0;           // exact k at this solid fraction [m^2] (0: none)

@@ -89,7 +89,7 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
   OutputDir out(opt.output, opt.overwrite);
   CsvWriter csv(out, "convergence.csv",
                 {"per_diameter", "spacing_m", "particles", "steps", "wall_time_s", "k_m2", "reference_m2",
-                 "relative_error", "reference_discrete_m2", "relative_error_discrete"});
+                 "relative_error", "reference_discrete_m2", "relative_error_discrete", "kinetic_energy_J"});
   std::printf("\nResolution study of %s:\n  %6s %10s %10s %9s %12s %12s %9s %14s\n", base.name.c_str(), "D/dx",
               "particles", "steps", "wall [s]", "k [m^2]", "reference", "error", "vs discretised");
   for (int n : per_diameter) {
@@ -107,7 +107,7 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
     std::printf("  %6d %10d %10ld %9.1f %12.5g %12.5g %+8.2f%% %+13.2f%%\n", n, r.particles, r.steps, r.wall_time, r.k,
                 r.reference, 100 * err, 100 * err_d);
     csv.row({double(n), s.dx, double(r.particles), double(r.steps), r.wall_time, r.k, r.reference, err,
-             r.reference_discrete, err_d});
+             r.reference_discrete, err_d, r.kinetic_energy});
   }
   csv.close();
   return 0;

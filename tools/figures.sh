@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# The paper's figures, one command each (run from the repository root):
+#   tools/figures.sh FIGURE [--quick]
+#     fig2b  2D kinetic energy against particle size (cylinder, solid fraction 0.064)
+#     fig3b  plane velocities against time (3D sphere, solid fraction 0.0122)
+#     fig4   steady superficial velocity against body force, with Darcy fits, 3D fractions
+#     fig6   permeability against solid fraction: poresph, Zick & Homsy, the paper's values
+#     slice  velocity on the plane through the grain centre (Figs. 3a and 5)
+# Output: runs/figures/FIGURE/ (the PNG files and the CSV/JSON they are made
+# from). --quick runs a reduced version (coarse, short: what CI runs); without
+# it, the resolutions of the README's tables (about 10 minutes a point on 2 cores).
+set -euo pipefail
+fig=${1:?usage: tools/figures.sh fig2b|fig3b|fig4|fig6|slice [--quick]}
+quick=${2:-}
+poresph=${POREPH:-build/openmp/src/poresph}
+[ -x "$poresph" ] || { cmake --preset openmp >/dev/null && cmake --build --preset openmp >/dev/null; }
+out=runs/figures/$fig
+mkdir -p "$out"
+plot() { /usr/bin/python3 tools/plot.py "$@"; }
+export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
+
+# The 3D simple cubic cases, with the particles per diameter used for each
+# (the box must hold a whole number of spacings) and, for --quick, a coarse one.
+spheres=(L14mm:12:8 L12mm:12:8 L10mm:16:8 L8mm:16:8 c0.155:24:8 c0.393:30:20 c0.5236:32:16)
+
+case $fig in
+  fig2b)
+    if [ "$quick" = --quick ]; then n=8,12 extra=(--set run.end_time=0.02); else n=8,16,24,32 extra=(); fi
+    "$poresph" convergence cases/cylinder-2d-0.064.toml --per-diameter "$n" "${extra[@]}" -o "$out/study" --overwrite
+    plot kinetic "$out/study" "$out/fig2b.png"
+    plot convergence "$out/study" "$out/error-vs-time.png"
+    ;;
+  fig3b)
+    extra=()
+    [ "$quick" = --quick ] && extra=(--set resolution.per_diameter=8 --set run.end_time=0.01)
+    "$poresph" run cases/sphere-3d-L14mm.toml "${extra[@]}" -o "$out/run" --overwrite --quiet
+    plot timeseries "$out/run" "$out/fig3b.png"
+    ;;
+  fig4)
+    for entry in "${spheres[@]}"; do
+      IFS=: read -r name full coarse <<<"$entry"
+      extra=(--set resolution.per_diameter="$coarse")
+      [ "$quick" = --quick ] && extra+=(--set run.end_time=0.005)
+      "$poresph" permeability "cases/sphere-3d-$name.toml" --forces 0.61,1.23,2.45,4.9,9.8 "${extra[@]}" \
+        -o "$out/$name" --overwrite
+      plot darcy "$out/$name" "$out/fig4-$name.png"
+      [ "$quick" = --quick ] && break
+    done
+    ;;
+  fig6)
+    dirs=()
+    for entry in "${spheres[@]}"; do
+      IFS=: read -r name full coarse <<<"$entry"
+      if [ "$quick" = --quick ]; then extra=(--set resolution.per_diameter="$coarse" --set run.end_time=0.005)
+      else extra=(--set resolution.per_diameter="$full"); fi
+      "$poresph" run "cases/sphere-3d-$name.toml" "${extra[@]}" -o "$out/$name" --overwrite --quiet
+      dirs+=("$out/$name")
+      [ "$quick" = --quick ] && [ ${#dirs[@]} -ge 2 ] && break
+    done
+    plot fractions "$out/fig6.png" "${dirs[@]}"
+    /usr/bin/python3 - "${dirs[@]}" <<'PY' | tee "$out/table.md"
+import json, sys
+print("| case | solid fraction | D/dx | particles | steps | run time [s] | k [m^2] | exact [m^2] | error |")
+print("|---|---|---|---|---|---|---|---|---|")
+for d in sys.argv[1:]:
+    r = json.load(open(f"{d}/result.json"))
+    k, s = r["permeability"], r["scene"]
+    print(f"| {s['name']} | {k['solid_fraction']:.4f} | {s['solids'][0]['diameter_m'] / s['spacing_m']:.0f} | {r['particles']} "
+          f"| {r['steps']} | {r['wall_time_s']:.0f} | {k['k_darcy_m2']:.4g} | {k['reference_m2']:.4g} "
+          f"| {100 * k['relative_error']:+.2f} % |")
+PY
+    ;;
+  slice)
+    extra=(--set output.snapshot_interval=1.0)
+    [ "$quick" = --quick ] && extra+=(--set resolution.per_diameter=8 --set run.end_time=0.005)
+    "$poresph" run cases/sphere-3d-c0.155.toml "${extra[@]}" -o "$out/run" --overwrite --quiet
+    plot slice "$out/run" "$out/slice.png"
+    ;;
+  *)
+    echo "tools/figures.sh: unknown figure '$fig' (fig2b, fig3b, fig4, fig6, slice)" >&2
+    exit 2
+    ;;
+esac
+echo "figures in $out"

@@ -11,6 +11,7 @@ add_executable(poresph_tests
   test_references.cpp
   test_steady_state.cpp
   test_geometry.cpp
+  test_guards.cpp
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)

@@ -132,6 +132,22 @@ TEST(Neighbors, NearHalfBox3D) { check_against_brute_force<3>({{1.0, 1.0, 1.2}},
 TEST(Neighbors, NearHalfBox2D) { check_against_brute_force<2>({{1.0, 1.5}}, 300, 0.499, 0.499, 8); }
 TEST(Neighbors, EmptyCells3D) { check_against_brute_force<3>({{3.0, 3.0, 3.0}}, 40, 0.3, 0.3, 9); }
 
+// Particles exactly on cell boundaries, on the periodic seam x = 0 and just
+// below x = L, with pairs at exactly and just under the search radius: binned
+// into the right cell, and every pair found.
+TEST(Neighbors, ParticlesOnCellBoundariesAndSeam) {
+  const double L = 1.0, r = 0.25;  // four cells of 0.25 per direction
+  PeriodicBox<2> box{{{L, L}}};
+  std::vector<Vec<2>> x;
+  const double below_L = std::nextafter(L, 0.0);
+  for (double a : {0.0, 0.25, 0.5, 0.75, below_L})
+    for (double b : {0.0, 0.25, 0.75, below_L}) x.push_back({{a, b}});
+  const auto expected = brute_force<2>(x, box, r);
+  ASSERT_GT(expected.size(), 0u);
+  EXPECT_EQ(cell_search<2>(x, box, r, r, Traversal::Range), expected);
+  EXPECT_EQ(verlet_search<2>(x, box, r, r), expected);
+}
+
 TEST(Neighbors, WrapFarOutside) {
   PeriodicBox<3> box{{{1.0, 2.0, 0.5}}};
   const Vec<3> far{{1000.25, -7.5, -1e-18}};

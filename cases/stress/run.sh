@@ -15,8 +15,20 @@ trap 'rm -rf "$out"' EXIT
 export OMP_PROC_BIND=${OMP_PROC_BIND:-false}
 failures=0
 
-# json FILE EXPR: evaluates a Python expression on the result as r.
-json() { /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
+# json FILE EXPR: evaluates a Python expression on the result as r, with the
+# run's time series as ts (a list of rows, float values, the limiter dropped)
+# and drift(column) = relative change of a column from mid-run to the end.
+json() {
+  /usr/bin/python3 -c "
+import csv, json, os, sys
+r = json.load(open(sys.argv[1]))
+ts = [{k: float(v) for k, v in row.items() if k != 'dt_limiter'}
+      for row in csv.DictReader(open(os.path.join(os.path.dirname(sys.argv[1]), 'timeseries.csv')))]
+def drift(col):
+    a, b = ts[len(ts) // 2][col], ts[-1][col]
+    return abs(b / a - 1) if a else abs(b)
+print($2)" "$1"
+}
 
 # case NAME WANT CHECK BASE ARGS...: WANT is the expected exit status, or
 # "0|3" where a stable bounded run and an early stop with a diagnosis both
@@ -33,7 +45,7 @@ case_() {
     [ "$(grep -c . "$out/$name.err")" -eq 1 ] || verdict=FAIL
     measured=$(cut -c1-90 "$out/$name.err")
   elif [ -f "$out/$name/result.json" ]; then
-    measured=$(json "$out/$name/result.json" "'steps %d, max drho/rho %.1e, k error %+.2f %%, Re %.2g' % (r['steps'], r['final']['max_density_deviation'], 100*r.get('permeability',{}).get('relative_error',0), r.get('permeability',{}).get('reynolds',0))")
+    measured=$(json "$out/$name/result.json" "'steps %d, max drho/rho %.1e, k error %+.2f %%, Re %.2g, KE drift %.1e' % (r['steps'], r['final']['max_density_deviation'], 100*r.get('permeability',{}).get('relative_error',0), r.get('permeability',{}).get('reynolds',0), drift('kinetic_energy_J'))")
     if [ -n "$check" ] && [ "$(json "$out/$name/result.json" "bool($check)")" != "True" ]; then verdict=FAIL; fi
   fi
   [ "$verdict" = pass ] || failures=$((failures + 1))
@@ -53,6 +65,8 @@ case_ low-sound-speed-3.5 "0|3" "r['final']['max_density_deviation'] < 0.2" base
 case_ coarse-4-per-diameter 0 "abs(r['permeability']['relative_error']) < 0.15" base-2d.toml --set resolution.per_diameter=4
 # A grain centred on the cell corner: it straddles every periodic seam.
 case_ grain-on-seam 0 "abs(r['permeability']['relative_error']) < 0.03" grain-on-seam.toml
+# A grain touching the cell boundary (and its periodic image from the other side).
+case_ grain-touching-boundary 0 "abs(r['permeability']['relative_error']) < 0.03" grain-touching-boundary.toml
 # Near-touching circles (solid fraction 0.766) whose 0.05 mm gap is below one spacing: rejected.
 case_ unresolved-gap 2 "" base-2d.toml --set resolution.spacing=0.00045 --set "cell.size=[0.00405,0.00405]"
 # Acoustic and viscous time-step factors far above their limits: the run must stop with a diagnosis.
@@ -64,6 +78,12 @@ if [ $reduced = 0 ]; then
   case_ high-reynolds 0 "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
   # 10^5 steps at rest: no drift of mass, energy or mean density.
   case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
+  # 10^5 steps in steady flow on fixed particles: the kinetic energy and the
+  # density do not drift once steady (mass is carried by particles of fixed mass).
+  case_ long-steady-flow 0 "r['steps'] >= 100000 and drift('kinetic_energy_J') < 1e-6 and r['final']['max_density_deviation'] < 0.01" base-2d.toml --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
+  # The same with moving particles (the paper's method): it stays bounded, and
+  # the drift that particle disorder causes is measured and printed, not hidden.
+  case_ long-steady-moving 0 "r['steps'] >= 100000 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
   # Fine resolution (the paper's 0.1 mm): 40 particles per diameter.
   case_ fine-40-per-diameter 0 "abs(r['permeability']['relative_error']) < 0.02" base-2d.toml --set resolution.per_diameter=40
 fi

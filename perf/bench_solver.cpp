@@ -83,12 +83,29 @@ void counters(benchmark::State& state, const BenchSolver<D>& solver, double pair
   state.counters["threads"] = ExecutionSpace().concurrency();
 }
 
+// Cost model of the fused kernel, for its fraction of the machine's limits
+// (perf/machine_fraction.py). Flops per fluid-fluid pair inside the support,
+// Wendland C2 and Morris viscosity, a division or square root counted as one:
+//   separation D, r^2 2D-1, support test 1, sqrt 1, kernel factor 7,
+//   v_ab D, continuity D+(D-1)+3, pressure 3+D+D, viscosity 7+2D
+// = 40 in 2D, 50 in 3D. Bytes from memory per particle, the neighbours'
+// fields being in cache (cell order): its own x, v, 1/rho, p/rho^2, type, the
+// row of the Verlet list (count and entries), and a and drho written.
+template <int D>
+constexpr double flops_per_pair = D + (2 * D - 1) + 1 + 1 + 7 + D + (2 * D + 2) + (3 + 2 * D) + (7 + 2 * D);
+
 template <int D>
 void BM_ForceKernel(benchmark::State& state) {
   BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
   const double pairs = count_pairs(solver);
   timed(state, solver.space(), [&] { solver.evaluate_forces(); });
   counters(state, solver, pairs);
+  const double n = solver.particles().n;
+  const double list_bytes = 4.0 * (n + solver.verlet_list().entries());
+  const double bytes = n * ((2 * D + 2) * 8 + 1 + (D + 1) * 8) + list_bytes;
+  state.counters["flops_per_s"] =
+      benchmark::Counter(flops_per_pair<D> * pairs, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["dram_bytes_per_s"] = benchmark::Counter(bytes, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 template <int D>

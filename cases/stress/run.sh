@@ -69,8 +69,8 @@ case_ grain-on-seam 0 "abs(r['permeability']['relative_error']) < 0.03" grain-on
 case_ grain-touching-boundary 0 "abs(r['permeability']['relative_error']) < 0.03" grain-touching-boundary.toml
 # Near-touching circles (solid fraction 0.766) whose 0.05 mm gap is below one spacing: rejected.
 case_ unresolved-gap 2 "" base-2d.toml --set resolution.spacing=0.00045 --set "cell.size=[0.00405,0.00405]"
-# Acoustic and viscous time-step factors far above their limits: the run must stop with a diagnosis.
-case_ dt-too-large 3 "" base-2d.toml --set numerics.cfl=4 --set numerics.viscous_number=1 --set numerics.particles=moving
+# All three time-step factors far above their limits: the run must stop with a diagnosis.
+case_ dt-too-large 3 "" base-2d.toml --set numerics.cfl=4 --set numerics.viscous_number=1 --set numerics.force_number=1 --set numerics.particles=moving
 # Touching spheres (0.5236): fluid trapped at the contacts; stable and bounded.
 case_ touching-spheres 0 "r['final']['max_density_deviation'] < 0.05 and r['permeability']['k_darcy_m2'] > 0" base-3d.toml
 if [ $reduced = 0 ]; then

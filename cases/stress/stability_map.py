@@ -3,11 +3,14 @@
 at which the 2D stress scene (cylinder array, 8 particles per diameter, moving
 particles, the paper's forcing) stays stable for a fixed number of steps,
 found by bisection, the other factors at their defaults. Each factor is
-probed on a variant where its limit binds: the acoustic one on the scene as
-it is, the viscous one at mu = 100 Pa s. The force limit does not bind on
-any variant that stays within weakly compressible flow (it needs
-accelerations near 1e6 m/s^2 here) and is not probed. Prints a Markdown
-table with each default's margin.
+probed on a variant where its limit binds, the force factor switched off
+(force_number = 1000) for the other two: the acoustic one at mu = 0.01 Pa s
+(at the scene's 1 Pa s the viscous limit binds first), the viscous one at
+mu = 100 Pa s. The force limit does not bind in weakly compressible flow
+(it needs accelerations near c^2 / h, 1.5e5 m/s^2 here), so it is probed
+with the acoustic and viscous limits switched off: the force criterion alone
+must then keep the run stable. Prints a Markdown table with each default's
+margin; exits non-zero if a default exceeds half of its limit.
 
   usage: cases/stress/stability_map.py [POREPH_EXE] [STEPS]   (from the repository root)
 """
@@ -20,8 +23,11 @@ exe = sys.argv[1] if len(sys.argv) > 1 else "build/openmp/src/poresph"
 steps = int(sys.argv[2]) if len(sys.argv) > 2 else 400
 scene = "cases/stress/base-2d.toml"
 # factor key, its default, and what else is raised so it limits dt
-factors = [("numerics.cfl", 0.25, []), ("numerics.viscous_number", 0.0625, ["fluid.viscosity=100"]),
-           ("numerics.viscous_number", 0.0625 / 3, ["fluid.viscosity=100", "numerics.viscosity=cleary"])]
+off = "numerics.force_number=1000"
+factors = [("numerics.cfl", 0.2, ["fluid.viscosity=0.01", off]),
+           ("numerics.viscous_number", 0.0625, ["fluid.viscosity=100", off]),
+           ("numerics.viscous_number", 0.0625 / 3, ["fluid.viscosity=100", "numerics.viscosity=cleary", off]),
+           ("numerics.force_number", 0.03, ["numerics.cfl=1000", "numerics.viscous_number=1000"])]
 env = dict(os.environ, OMP_PROC_BIND=os.environ.get("OMP_PROC_BIND", "false"))
 
 
@@ -52,7 +58,7 @@ with tempfile.TemporaryDirectory() as tmp:
                 if stable(tmp, wall, key, value, variant):
                     lo = value
                 for _ in range(7):
-                    mid = 0.5 * (lo + hi) if lo > 0 else 0.5 * hi
+                    mid = 0.5 * (lo + hi) if lo > 0 else 0.25 * hi
                     if stable(tmp, wall, key, mid, variant):
                         lo = mid
                     else:
@@ -61,6 +67,6 @@ with tempfile.TemporaryDirectory() as tmp:
             worst = max(worst, ratio)
             limit = f">= {lo:.3g}" if lo == 16.0 * default else f"{lo:.3g}"
             where = ", ".join(variant) or "as is"
-            print(f"| {wall} | `{key.split('.')[1]}` ({where}) | {default} | {limit} | {ratio:.2f} |")
+            print(f"| {wall} | `{key.split('.')[1]}` ({where}) | {default:.4g} | {limit} | {ratio:.2f} |")
 print(f"largest default / limit: {worst:.2f} ({'within' if worst <= 0.5 else 'NOT within'} half of the limit)")
 sys.exit(0 if worst <= 0.5 else 1)

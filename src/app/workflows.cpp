@@ -104,8 +104,12 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
     if (r.exit_code != 0) return r.exit_code;
     const double err = r.reference > 0 ? r.k / r.reference - 1 : 0.0;
     const double err_d = r.reference_discrete > 0 ? r.k / r.reference_discrete - 1 : 0.0;
-    std::printf("  %6d %10d %10ld %9.1f %12.5g %12.5g %+8.2f%% %+13.2f%%\n", n, r.particles, r.steps, r.wall_time, r.k,
-                r.reference, 100 * err, 100 * err_d);
+    // No discretised reference past touching spheres (the grain's particles
+    // can exceed the packing's fraction): printed as n/a, not as zero.
+    char vs_discrete[32] = "n/a";
+    if (r.reference_discrete > 0) std::snprintf(vs_discrete, sizeof vs_discrete, "%+.2f%%", 100 * err_d);
+    std::printf("  %6d %10d %10ld %9.1f %12.5g %12.5g %+8.2f%% %14s\n", n, r.particles, r.steps, r.wall_time, r.k,
+                r.reference, 100 * err, vs_discrete);
     csv.row({double(n), s.dx, double(r.particles), double(r.steps), r.wall_time, r.k, r.reference, err,
              r.reference_discrete, err_d, r.kinetic_energy});
   }

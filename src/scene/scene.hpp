@@ -54,7 +54,8 @@ struct Scene {
   // dt = min(cfl h/(c+|v|max), visc_number h^2/nu, force_number sqrt(h/|a|max));
   // visc_number 0 selects 0.0625 (Morris) or 0.0625/3 (Cleary): half the
   // measured stability limits.
-  double cfl = 0.25, visc_number = 0.0, force_number = 0.25;
+  // Each at most half of its measured limit (cases/stress/stability_map.py).
+  double cfl = 0.2, visc_number = 0.0, force_number = 0.03;
   double density_bound = 0.05;  // stop when max |rho/rho0 - 1| exceeds it
   double skin_ratio = 0.1;      // neighbour skin / support radius
   bool reorder = true;          // sort particles by cell at each rebuild

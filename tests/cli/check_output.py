@@ -39,7 +39,8 @@ assert abs(ke / result["final"]["kinetic_energy_J"] - 1) < 1e-9, (ke, result["fi
 dev = np.abs(rho[fluid] / result["scene"]["density_kg_per_m3"] - 1).max()
 assert abs(dev - result["final"]["max_density_deviation"]) < 1e-12
 mean_u = v[fluid, 1].mean()
-assert abs(mean_u - result["final"]["mean_velocity_m_per_s"][1]) < 1e-12 * max(1, abs(mean_u))
+# result.json prints 10 significant digits
+assert abs(mean_u - result["final"]["mean_velocity_m_per_s"][1]) <= 1e-9 * abs(mean_u), (mean_u, result["final"])
 rows = list(csv.DictReader(open(f"{run}/timeseries.csv")))
 assert abs(float(rows[-1]["kinetic_energy_J"]) / ke - 1) < 1e-8
 print(f"read back {len(grids)} snapshots of {n} particles: kinetic energy {ke:.6g} J, mean u_y {mean_u:.4g} m/s")

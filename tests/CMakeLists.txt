@@ -87,6 +87,13 @@ add_test(NAME ${POREPH_BACKEND}.cli.plot_timeseries
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py timeseries ${RUNS}/smoke)
 set_tests_properties(${POREPH_BACKEND}.cli.plot_timeseries PROPERTIES FIXTURES_REQUIRED smoke_run
                      PASS_REGULAR_EXPRESSION "timeseries.png")
+# The paper's figures, reduced: runs, plots and the PNG files.
+foreach(fig fig2b fig3b fig4 fig6 slice)
+  add_test(NAME ${POREPH_BACKEND}.figures.${fig}
+           COMMAND env POREPH=${POREPH_EXE} FIGURES_OUT=${RUNS}/figures bash tools/figures.sh ${fig} --quick
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${POREPH_BACKEND}.figures.${fig} PROPERTIES PASS_REGULAR_EXPRESSION "${fig}[^\n]*\\.png\n.*figures in")
+endforeach()
 add_test(NAME ${POREPH_BACKEND}.cli.steady_stop
          COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.end_time=1.0
                  --set run.steady_tolerance=0.01 --set run.steady_window=0.02 -o ${RUNS}/steady --overwrite)

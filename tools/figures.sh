@@ -6,15 +6,15 @@
 #     fig4   steady superficial velocity against body force, with Darcy fits, 3D fractions
 #     fig6   permeability against solid fraction: poresph, Zick & Homsy, the paper's values
 #     slice  velocity on the plane through the grain centre (Figs. 3a and 5)
-# Output: runs/figures/FIGURE/ (the PNG files and the CSV/JSON they are made
-# from). --quick runs a reduced version (coarse, short: what CI runs); without
+# Output: runs/figures/FIGURE/, or $FIGURES_OUT/FIGURE/ (the PNG files and the
+# CSV/JSON they are made from); $POREPH names the executable. --quick runs a reduced version (coarse, short: what CI runs); without
 # it, the resolutions of the README's tables (about 10 minutes a point on 2 cores).
 set -euo pipefail
 fig=${1:?usage: tools/figures.sh fig2b|fig3b|fig4|fig6|slice [--quick]}
 quick=${2:-}
 poresph=${POREPH:-build/openmp/src/poresph}
 [ -x "$poresph" ] || { cmake --preset openmp >/dev/null && cmake --build --preset openmp >/dev/null; }
-out=runs/figures/$fig
+out=${FIGURES_OUT:-runs/figures}/$fig
 mkdir -p "$out"
 plot() { /usr/bin/python3 tools/plot.py "$@"; }
 export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
@@ -32,7 +32,7 @@ case $fig in
     ;;
   fig3b)
     extra=()
-    [ "$quick" = --quick ] && extra=(--set resolution.per_diameter=8 --set run.end_time=0.01)
+    [ "$quick" = --quick ] && extra=(--set resolution.per_diameter=8 --set run.end_time=0.002)
     "$poresph" run cases/sphere-3d-L14mm.toml "${extra[@]}" -o "$out/run" --overwrite --quiet
     plot timeseries "$out/run" "$out/fig3b.png"
     ;;
@@ -40,7 +40,7 @@ case $fig in
     for entry in "${spheres[@]}"; do
       IFS=: read -r name full coarse <<<"$entry"
       extra=(--set resolution.per_diameter="$coarse")
-      [ "$quick" = --quick ] && extra+=(--set run.end_time=0.005)
+      [ "$quick" = --quick ] && extra+=(--set run.end_time=0.002)
       "$poresph" permeability "cases/sphere-3d-$name.toml" --forces 0.61,1.23,2.45,4.9,9.8 "${extra[@]}" \
         -o "$out/$name" --overwrite
       plot darcy "$out/$name" "$out/fig4-$name.png"
@@ -51,7 +51,7 @@ case $fig in
     dirs=()
     for entry in "${spheres[@]}"; do
       IFS=: read -r name full coarse <<<"$entry"
-      if [ "$quick" = --quick ]; then extra=(--set resolution.per_diameter="$coarse" --set run.end_time=0.005)
+      if [ "$quick" = --quick ]; then extra=(--set resolution.per_diameter="$coarse" --set run.end_time=0.002)
       else extra=(--set resolution.per_diameter="$full"); fi
       "$poresph" run "cases/sphere-3d-$name.toml" "${extra[@]}" -o "$out/$name" --overwrite --quiet
       dirs+=("$out/$name")
@@ -65,14 +65,14 @@ print("|---|---|---|---|---|---|---|---|---|")
 for d in sys.argv[1:]:
     r = json.load(open(f"{d}/result.json"))
     k, s = r["permeability"], r["scene"]
-    print(f"| {s['name']} | {k['solid_fraction']:.4f} | {s['solids'][0]['diameter_m'] / s['spacing_m']:.0f} | {r['particles']} "
+    print(f"| {s['name']} | {k['solid_fraction']:.4f} | {s['solids'][0]['diameter_m'] / s['spacing_m']:.0f} | {sum(r['particles'].values())} "
           f"| {r['steps']} | {r['wall_time_s']:.0f} | {k['k_darcy_m2']:.4g} | {k['reference_m2']:.4g} "
           f"| {100 * k['relative_error']:+.2f} % |")
 PY
     ;;
   slice)
     extra=(--set output.snapshot_interval=1.0)
-    [ "$quick" = --quick ] && extra+=(--set resolution.per_diameter=8 --set run.end_time=0.005)
+    [ "$quick" = --quick ] && extra+=(--set resolution.per_diameter=8 --set run.end_time=0.002)
     "$poresph" run cases/sphere-3d-c0.155.toml "${extra[@]}" -o "$out/run" --overwrite --quiet
     plot slice "$out/run" "$out/slice.png"
     ;;

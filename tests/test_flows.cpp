@@ -101,3 +101,48 @@ TEST(TaylorGreen, ClearyForm2D) {
   EXPECT_GT(std::abs(taylor_green_error("cleary, lattice constant", ViscosityForm::Cleary, 1.3, 0.0)), 0.05);
   EXPECT_LT(std::abs(taylor_green_error("cleary, xi = 4", ViscosityForm::Cleary, 2.0, 4.0)), 0.02);
 }
+
+// Navier-Stokes on fixed particles (numerics.particles = "eulerian") at
+// Re = U L / nu = 50: the Taylor-Green vortex with its pressure
+// p = -rho U^2 / 4 (cos 2kx + cos 2ky) e^{2bt} is an exact solution, whose
+// convective term that pressure's gradient balances. The velocity cannot tell
+// (the convective term of this flow is a gradient), the pressure can: without
+// the convective term (Stokes) the pressure is unbalanced and rings away as
+// sound, with it the pressure stays on the exact solution.
+namespace {
+double taylor_green_ns_error(bool convection) {
+  Scene s;
+  s.dim = 2;
+  const int n = 40;
+  const double L = 1e-3, nu = 1e-6, U = 5e-2;
+  s.dx = L / n;
+  s.box = {L, L, 0};
+  s.mu = nu * s.rho0;
+  s.c = 10 * U;
+  s.initial = "taylor_green";
+  s.initial_amplitude = U;
+  s.fixed_particles = true;
+  s.convection = convection;
+  Solver<2, WendlandC2<2>> solver(s);
+  const double k = 2 * M_PI / L, b = -2 * nu * k * k;
+  run_until(solver, 0.5 / -b);
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().x);
+  auto pr = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().p);
+  const double scale = 0.25 * s.rho0 * U * U * std::exp(2 * b * solver.time());
+  double err = 0.0, mean = 0.0;
+  for (int i = 0; i < solver.particles().n; ++i) mean += pr(i) / solver.particles().n;
+  for (int i = 0; i < solver.particles().n; ++i) {
+    const double exact = -scale * (std::cos(2 * k * x(i, 0)) + std::cos(2 * k * x(i, 1)));
+    err = std::max(err, std::abs(pr(i) - mean - exact) / (2 * scale));
+  }
+  std::printf("[taylor-green NS, Re 50, fixed particles, %s] max |p - exact| / amplitude = %.3f at t = %.3g s\n",
+              convection ? "with convection (eulerian)" : "without convection (Stokes)", err, solver.time());
+  return err;
+}
+}  // namespace
+
+TEST(TaylorGreen, EulerianConvectionBalancesPressure) {
+  const double with = taylor_green_ns_error(true), without = taylor_green_ns_error(false);
+  EXPECT_LT(with, 0.05);
+  EXPECT_GT(without, 0.3);
+}

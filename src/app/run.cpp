@@ -276,8 +276,11 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << ", \"force_number\": " << s.force_number << ", \"density_bound\": " << s.density_bound
     << ", \"end_time_s\": " << s.t_end << ", \"steady_tolerance\": " << s.steady_tolerance
     << ", \"steady_window_s\": " << window << ", \"steady_method\": " << json_string(s.steady_method)
-    << ",\n    \"particles\": \"" << (s.fixed_particles ? "fixed" : "moving") << "\", \"grain_volume\": \""
-    << (s.matched_grain_volume ? "matched" : "inside")
+    << ",\n    \"particles\": \""
+    << (!s.fixed_particles ? "moving"
+        : s.convection     ? "eulerian"
+                           : "fixed")
+    << "\", \"grain_volume\": \"" << (s.matched_grain_volume ? "matched" : "inside")
     << "\", \"viscous_constant\": " << solver.model().viscosity.coeff / (2 * s.mu)
     << ", \"eta2_over_h2\": " << s.eta2_ratio
     << ", \"repulsion_strength_m2_per_s2\": " << solver.model().repulsion.strength << ", \"skin\": " << s.skin_ratio
@@ -302,8 +305,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   j << "]\n  },\n"
     << "  \"particles\": {\"fluid\": " << solver.fluid_count() << ", \"solid\": " << solver.solid_count()
     << "},\n  \"steps\": " << result.steps << ", \"simulated_time_s\": " << result.simulated_time
-    << ", \"wall_time_s\": " << result.wall_time << ", \"loop_time_s\": " << result.loop_time << ", \"particle_steps_per_s\": " << throughput
-    << ", \"neighbour_rebuilds\": " << solver.rebuilds()
+    << ", \"wall_time_s\": " << result.wall_time << ", \"loop_time_s\": " << result.loop_time
+    << ", \"particle_steps_per_s\": " << throughput << ", \"neighbour_rebuilds\": " << solver.rebuilds()
     << ",\n  \"final\": {\"kinetic_energy_J\": " << stats.kinetic_energy
     << ", \"max_density_deviation\": " << solver.last_step().density_deviation << ", \"mean_velocity_m_per_s\": ["
     << stats.mean[0] << ", " << stats.mean[1] << ", " << stats.mean[2] << "], \"superficial_velocity_m_per_s\": ["
@@ -350,7 +353,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     }
     if (k.available && k.reynolds > 1.0)
       std::printf("  note: Re = %.3g above 1: inertia is not negligible, the flow has left the Darcy regime%s\n",
-                  k.reynolds, s.fixed_particles ? " (and fixed particles drop the convective term)" : "");
+                  k.reynolds,
+                  s.fixed_particles && !s.convection ? " (and fixed particles drop the convective term)" : "");
     if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
     std::printf("  output: %s\n", out.path().c_str());
   }

@@ -43,6 +43,10 @@ struct Scene {
   // lattice, where only velocity and density evolve: the unsteady Stokes
   // equations with artificial compressibility, for Re << 1 (the Darcy regime).
   bool fixed_particles = false;
+  // With fixed particles: also the convective terms (u.grad) u and u.grad rho,
+  // that is the Navier-Stokes equations on the fixed lattice (Eulerian SPH),
+  // for flows where inertia matters (Re >~ 1).
+  bool convection = false;
   // Grain particles: the lattice points inside the grain ("inside", the
   // paper's), or the closest shells of points whose volume best matches the
   // grain's ("matched").

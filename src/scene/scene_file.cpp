@@ -54,8 +54,9 @@ const std::vector<Key>& schema() {
        "dummy (Adami et al. 2012 extrapolated pressure, mirrored velocity) or paper (repulsive force + no-slip "
        "shear)."},
       {"numerics.particles", "string", "", "moving",
-       "moving (Lagrangian, the paper's) or fixed (particles stay on the lattice: unsteady Stokes equations "
-       "without the convective term, for Re << 1; the accurate choice for permeability)."},
+       "moving (Lagrangian, the paper's), fixed (particles stay on the lattice: unsteady Stokes equations "
+       "without the convective term, for Re << 1; the accurate choice for permeability) or eulerian (fixed, "
+       "with the convective terms: Navier-Stokes, for Re >~ 1)."},
       {"numerics.grain_volume", "string", "", "matched",
        "matched (grain particles: the shells of lattice points closest to the centre whose volume best matches "
        "the grain's) or inside (every lattice point inside the grain, the paper's)."},
@@ -415,9 +416,12 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto n = get("numerics", "wall_model"))
     s.wall = r.choice(n, "numerics.wall_model",
                       std::map<std::string, WallModel>{{"dummy", WallModel::Dummy}, {"paper", WallModel::Paper}});
-  if (auto n = get("numerics", "particles"))
-    s.fixed_particles =
-        r.choice(n, "numerics.particles", std::map<std::string, bool>{{"moving", false}, {"fixed", true}});
+  if (auto n = get("numerics", "particles")) {
+    const int mode =
+        r.choice(n, "numerics.particles", std::map<std::string, int>{{"moving", 0}, {"fixed", 1}, {"eulerian", 2}});
+    s.fixed_particles = mode > 0;
+    s.convection = mode == 2;
+  }
   if (auto n = get("numerics", "grain_volume"))
     s.matched_grain_volume =
         r.choice(n, "numerics.grain_volume", std::map<std::string, bool>{{"matched", true}, {"inside", false}});

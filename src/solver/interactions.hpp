@@ -21,6 +21,7 @@ struct SphModel {
   double mass;      // per particle [kg]
   double support2;  // (support radius)^2 [m^2]
   Vec<D> g;         // body force per unit mass [m/s^2]
+  bool convection;  // fixed particles: add -(u.grad) u and -u.grad rho
 };
 
 // Which pairs the Verlet list keeps: every neighbour of a fluid particle, and
@@ -36,6 +37,10 @@ struct KeepPair {
 
 // Continuity (eq 4) and momentum (eq 6) for every fluid particle, fused in one
 // pass over the neighbours. WithSolids = false compiles out every wall branch.
+// On fixed particles with model.convection, the Eulerian convective terms use
+// the gradient estimate grad f_i = sum_j V_j (f_j - f_i) grad_i W_ij:
+//   -(u_i.grad) u_i = sum_j V_j (u_i . grad_i W_ij) v_ij,
+//   -u_i.grad rho_i = -sum_j m_j (1 - rho_i / rho_j) (u_i . grad_i W_ij).
 template <int D, class Kernel, class Mem, class Neighbors, bool WithSolids>
 struct DensityMomentum {
   SphModel<D, Kernel> model;
@@ -58,6 +63,11 @@ struct DensityMomentum {
       const double f = model.kernel.grad_factor(compat::sqrt(r2));
       const double inv_rhoj = p.inv_rho(j);
       const Vec<D> vij = vi - load<D>(p.v, j);
+      if (model.convection) {
+        const double ui_grad = dot(vi, r) * f;
+        acc += (model.mass * inv_rhoj * ui_grad) * vij;
+        drho -= model.mass * (1.0 - inv_rhoj / inv_rhoi) * ui_grad;
+      }
       if (!WithSolids || p.type(j) == Fluid) {
         drho += model.mass * dot(vij, r) * f;
         acc -= (model.mass * (pi_rho2 + p.p_over_rho2(j)) * f) * r;

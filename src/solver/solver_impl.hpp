@@ -49,7 +49,8 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
              scene.wall,
              0.0,
              0.0,
-             Vec<D>::zero()} {
+             Vec<D>::zero(),
+             scene.fixed_particles && scene.convection} {
   const double h = model_.kernel.h;
   const double eta2 = scene.eta2_ratio * h * h;
   // Viscous constant: xi for the Cleary form, a unit factor for Morris. By

@@ -108,6 +108,16 @@ void BM_ForceKernel(benchmark::State& state) {
   state.counters["dram_bytes_per_s"] = benchmark::Counter(bytes, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The dummy-wall pass alone: the solid particles' state from their fluid
+// neighbours (pairs counted are those of the whole scene, for comparison).
+template <int D>
+void BM_WallKernel(benchmark::State& state) {
+  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
+  timed(state, solver.space(), [&] { solver.evaluate_wall_state(); });
+  counters(state, solver, count_pairs(solver));
+  state.counters["solid_particles"] = solver.solid_count();
+}
+
 template <int D>
 void BM_Binning(benchmark::State& state) {
   BenchSolver<D> solver(bench_scene(D, state.range(0), false, state.range(2), state.range(3)));
@@ -150,6 +160,8 @@ void sizes2(benchmark::internal::Benchmark* b) {
 
 BENCHMARK_TEMPLATE(BM_ForceKernel, 3)->Apply(sizes3);
 BENCHMARK_TEMPLATE(BM_ForceKernel, 2)->Apply(sizes2);
+BENCHMARK_TEMPLATE(BM_WallKernel, 3)->Args({46, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_WallKernel, 2)->Args({316, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_Binning, 3)->Apply(sizes3);
 BENCHMARK_TEMPLATE(BM_Binning, 2)->Apply(sizes2);
 BENCHMARK_TEMPLATE(BM_Step, 3)->Apply(sizes3);

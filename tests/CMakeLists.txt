@@ -88,7 +88,7 @@ add_test(NAME ${POREPH_BACKEND}.cli.plot_timeseries
 set_tests_properties(${POREPH_BACKEND}.cli.plot_timeseries PROPERTIES FIXTURES_REQUIRED smoke_run
                      PASS_REGULAR_EXPRESSION "timeseries.png")
 # The paper's figures, reduced: runs, plots and the PNG files.
-foreach(fig fig2b fig3b fig4 fig6 slice)
+foreach(fig fig2b fig3b fig4 fig6 fig6-2d slice)
   add_test(NAME ${POREPH_BACKEND}.figures.${fig}
            COMMAND env POREPH=${POREPH_EXE} FIGURES_OUT=${RUNS}/figures bash tools/figures.sh ${fig} --quick
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -5,12 +5,13 @@
 #     fig3b  plane velocities against time (3D sphere, solid fraction 0.0122)
 #     fig4   steady superficial velocity against body force, with Darcy fits, 3D fractions
 #     fig6   permeability against solid fraction: poresph, Zick & Homsy, the paper's values
+#     fig6-2d  the same for the 2D square array (Sangani & Acrivos), dummy and paper walls
 #     slice  velocity on the plane through the grain centre (Figs. 3a and 5)
 # Output: runs/figures/FIGURE/, or $FIGURES_OUT/FIGURE/ (the PNG files and the
 # CSV/JSON they are made from); $POREPH names the executable. --quick runs a reduced version (coarse, short: what CI runs); without
 # it, the resolutions of the README's tables (about 10 minutes a point on 2 cores).
 set -euo pipefail
-fig=${1:?usage: tools/figures.sh fig2b|fig3b|fig4|fig6|slice [--quick]}
+fig=${1:?usage: tools/figures.sh fig2b|fig3b|fig4|fig6|fig6-2d|slice [--quick]}
 quick=${2:-}
 poresph=${POREPH:-build/openmp/src/poresph}
 [ -x "$poresph" ] || { cmake --preset openmp >/dev/null && cmake --build --preset openmp >/dev/null; }
@@ -18,6 +19,20 @@ out=${FIGURES_OUT:-runs/figures}/$fig
 mkdir -p "$out"
 plot() { /usr/bin/python3 tools/plot.py "$@"; }
 export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
+
+table() {
+  /usr/bin/python3 - "$@" <<'PY'
+import json, sys
+print("| case | wall model | solid fraction | D/dx | particles | steps | run time [s] | k [m^2] | exact [m^2] | error |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for d in sys.argv[1:]:
+    r = json.load(open(f"{d}/result.json"))
+    k, s = r["permeability"], r["scene"]
+    print(f"| {s['name']} | {s['wall_model']} | {k['solid_fraction']:.4f} | {s['solids'][0]['diameter_m'] / s['spacing_m']:.0f} | {sum(r['particles'].values())} "
+          f"| {r['steps']} | {r['wall_time_s']:.0f} | {k['k_darcy_m2']:.4g} | {k['reference_m2']:.4g} "
+          f"| {100 * k['relative_error']:+.2f} % |")
+PY
+}
 
 # The 3D simple cubic cases, with the particles per diameter used for each
 # (the box must hold a whole number of spacings) and, for --quick, a coarse one.
@@ -58,17 +73,28 @@ case $fig in
       [ "$quick" = --quick ] && [ ${#dirs[@]} -ge 2 ] && break
     done
     plot fractions "$out/fig6.png" "${dirs[@]}"
-    /usr/bin/python3 - "${dirs[@]}" <<'PY' | tee "$out/table.md"
-import json, sys
-print("| case | solid fraction | D/dx | particles | steps | run time [s] | k [m^2] | exact [m^2] | error |")
-print("|---|---|---|---|---|---|---|---|---|")
-for d in sys.argv[1:]:
-    r = json.load(open(f"{d}/result.json"))
-    k, s = r["permeability"], r["scene"]
-    print(f"| {s['name']} | {k['solid_fraction']:.4f} | {s['solids'][0]['diameter_m'] / s['spacing_m']:.0f} | {sum(r['particles'].values())} "
-          f"| {r['steps']} | {r['wall_time_s']:.0f} | {k['k_darcy_m2']:.4g} | {k['reference_m2']:.4g} "
-          f"| {100 * k['relative_error']:+.2f} % |")
-PY
+    table "${dirs[@]}" | tee "$out/table.md"
+    ;;
+  fig6-2d)
+    # Square arrays of cylinders over Sangani & Acrivos' range; per fraction the
+    # first resolution whose cell of whole spacings keeps the fraction to 1 %.
+    dirs=()
+    fractions=(0.05 0.1 0.2 0.3 0.4 0.5 0.6 0.7) resolutions=(32 30 34 28 36 26)
+    [ "$quick" = --quick ] && fractions=(0.1 0.3) resolutions=(12 10 14)
+    for wall in dummy paper; do
+      for c in "${fractions[@]}"; do
+        for n in "${resolutions[@]}"; do
+          args=(--set cell.solid_fraction="$c" --set resolution.per_diameter="$n" --set numerics.wall_model="$wall")
+          "$poresph" check cases/cylinder-2d-0.064.toml "${args[@]}" >/dev/null 2>&1 || continue
+          [ "$quick" = --quick ] && args+=(--set run.end_time=0.005)
+          "$poresph" run cases/cylinder-2d-0.064.toml "${args[@]}" -o "$out/$wall-$c" --overwrite --quiet
+          dirs+=("$out/$wall-$c")
+          break
+        done
+      done
+      [ "$wall" = dummy ] && plot fractions "$out/fig6-2d.png" "${dirs[@]}"
+    done
+    table "${dirs[@]}" | tee "$out/table.md"
     ;;
   slice)
     extra=(--set output.snapshot_interval=1.0)
@@ -77,7 +103,7 @@ PY
     plot slice "$out/run" "$out/slice.png"
     ;;
   *)
-    echo "tools/figures.sh: unknown figure '$fig' (fig2b, fig3b, fig4, fig6, slice)" >&2
+    echo "tools/figures.sh: unknown figure '$fig' (fig2b, fig3b, fig4, fig6, fig6-2d, slice)" >&2
     exit 2
     ;;
 esac

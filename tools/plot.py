@@ -99,7 +99,8 @@ def fractions(out, runs):
     fig, ax = plt.subplots(figsize=(5, 4))
     ax.semilogy(c, [r["permeability"]["reference_m2"] for r in res], "s-", mfc="none", label="exact Stokes (" + res[0]["permeability"]["reference_source"].split(" (")[0] + ")")
     ax.semilogy(c, [r["permeability"]["k_darcy_m2"] for r in res], "o", label="poresph")
-    ax.semilogy(*zip(*PAPER_SPH), "x", ms=9, label="Pereira et al. SPH")
+    if res[0]["scene"]["dimension"] == 3:
+        ax.semilogy(*zip(*PAPER_SPH), "x", ms=9, label="Pereira et al. SPH")
     ax.set_xlabel("solid fraction")
     ax.set_ylabel("permeability k [m$^2$]")
     ax.legend()

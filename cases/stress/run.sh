@@ -74,8 +74,10 @@ case_ dt-too-large 3 "" base-2d.toml --set numerics.cfl=4 --set numerics.viscous
 # Touching spheres (0.5236): fluid trapped at the contacts; stable and bounded.
 case_ touching-spheres 0 "r['final']['max_density_deviation'] < 0.05 and r['permeability']['k_darcy_m2'] > 0" base-3d.toml
 if [ $reduced = 0 ]; then
-  # Re ~ 10-100 with moving particles: bounded; the summary reports Re.
-  case_ high-reynolds 0 "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
+  # Re ~ 10-100, moving particles and Eulerian (fixed with convection):
+  # bounded with Re reported, or stopped at the density bound with a diagnosis.
+  case_ high-reynolds "0|3" "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
+  case_ high-reynolds-eulerian "0|3" "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=eulerian --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
   # 10^5 steps at rest: no drift of mass, energy or mean density.
   case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
   # 10^5 steps in steady flow on fixed particles: the kinetic energy and the

@@ -85,12 +85,16 @@ class Solver {
   // One pass of the pair kernels (wall state, then density and momentum) on
   // the current state; step() calls it, benchmarks time it alone.
   void evaluate_forces();
+  // The wall pass alone (dummy walls with solids; otherwise nothing).
+  void evaluate_wall_state();
   // Bins (and, when enabled, reorders) the particles.
   void rebuild_neighbors();
 
  private:
   template <class Neighbors>
   void evaluate_forces(const Neighbors& nbrs);
+  template <class Neighbors>
+  void evaluate_wall_state(const Neighbors& nbrs);
   void half_drift_and_predict(double dt);
   void finish_step(double dt);
   [[noreturn]] void fail(const std::string& what, int particle) const;

@@ -143,12 +143,25 @@ void Solver<D, Kernel, ExecSpace>::rebuild_neighbors() {
 
 template <int D, class Kernel, class ExecSpace>
 template <class Neighbors>
+void Solver<D, Kernel, ExecSpace>::evaluate_wall_state(const Neighbors& nbrs) {
+  if (nsolid_ == 0 || model_.wall != WallModel::Dummy) return;
+  for_each_particle(space_, "poresph::dummy_wall_state", *cells_, scene_.traversal,
+                    DummyWallState<D, Kernel, memory_space, Neighbors>{model_, nbrs, p_});
+  ++wall_launches_;
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::evaluate_wall_state() {
+  if (scene_.neighbors == NeighborSearch::Verlet)
+    evaluate_wall_state(verlet_.view());
+  else
+    evaluate_wall_state(cells_->view());
+}
+
+template <int D, class Kernel, class ExecSpace>
+template <class Neighbors>
 void Solver<D, Kernel, ExecSpace>::evaluate_forces(const Neighbors& nbrs) {
-  if (nsolid_ > 0 && model_.wall == WallModel::Dummy) {
-    for_each_particle(space_, "poresph::dummy_wall_state", *cells_, scene_.traversal,
-                      DummyWallState<D, Kernel, memory_space, Neighbors>{model_, nbrs, p_});
-    ++wall_launches_;
-  }
+  evaluate_wall_state(nbrs);
   if (nsolid_ > 0)
     for_each_particle(space_, "poresph::density_momentum", *cells_, scene_.traversal,
                       DensityMomentum<D, Kernel, memory_space, Neighbors, true>{model_, nbrs, p_});

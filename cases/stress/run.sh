@@ -17,7 +17,8 @@ failures=0
 
 # json FILE EXPR: evaluates a Python expression on the result as r, with the
 # run's time series as ts (a list of rows, float values, the limiter dropped)
-# and drift(column) = relative change of a column from mid-run to the end.
+# and drift(column) = relative change of a column's mean from the third to
+# the last quarter of the rows (window means, so that acoustic ripple cancels).
 json() {
   /usr/bin/python3 -c "
 import csv, json, os, sys
@@ -25,7 +26,9 @@ r = json.load(open(sys.argv[1]))
 ts = [{k: float(v) for k, v in row.items() if k != 'dt_limiter'}
       for row in csv.DictReader(open(os.path.join(os.path.dirname(sys.argv[1]), 'timeseries.csv')))]
 def drift(col):
-    a, b = ts[len(ts) // 2][col], ts[-1][col]
+    q = len(ts) // 4
+    a = sum(r[col] for r in ts[2 * q:3 * q]) / max(q, 1)
+    b = sum(r[col] for r in ts[3 * q:]) / max(len(ts) - 3 * q, 1)
     return abs(b / a - 1) if a else abs(b)
 print($2)" "$1"
 }
@@ -81,11 +84,13 @@ if [ $reduced = 0 ]; then
   # 10^5 steps at rest: no drift of mass, energy or mean density.
   case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
   # 10^5 steps in steady flow on fixed particles: the kinetic energy and the
-  # density do not drift once steady (mass is carried by particles of fixed mass).
-  case_ long-steady-flow 0 "r['steps'] >= 100000 and drift('kinetic_energy_J') < 1e-6 and r['final']['max_density_deviation'] < 0.01" base-2d.toml --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
+  # density do not drift once steady (mass is carried by particles of fixed
+  # mass). Bound: the acoustic ripple of the kinetic energy here, whose range
+  # is 9e-5 of its mean (measured over 1 s at 5 ms samples).
+  case_ long-steady-flow 0 "r['steps'] >= 100000 and drift('kinetic_energy_J') < 1e-4 and r['final']['max_density_deviation'] < 0.01" base-2d.toml --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0 --set output.sample_interval=0.005
   # The same with moving particles (the paper's method): it stays bounded, and
   # the drift that particle disorder causes is measured and printed, not hidden.
-  case_ long-steady-moving 0 "r['steps'] >= 100000 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
+  case_ long-steady-moving 0 "r['steps'] >= 100000 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0 --set output.sample_interval=0.005
   # Fine resolution (the paper's 0.1 mm): 40 particles per diameter.
   case_ fine-40-per-diameter 0 "abs(r['permeability']['relative_error']) < 0.02" base-2d.toml --set resolution.per_diameter=40
 fi

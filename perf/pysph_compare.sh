@@ -8,21 +8,11 @@
 # its whole wall time (set-up included) gives a second, conservative ratio.
 set -euo pipefail
 steps=${1:-500}
-threads=$(nproc)
-if ! /usr/bin/python3 -c 'import pysph' 2>/dev/null; then
-  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  $sudo apt-get install -y -qq --no-install-recommends python3-pysph >/dev/null
-fi
-example=$(/usr/bin/python3 -c 'import pysph.examples.lattice_cylinders as m; print(m.__file__)')
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-# First a few steps to compile PySPH's kernels, then the timed run.
-OMP_NUM_THREADS=$threads /usr/bin/python3 "$example" --openmp --max-steps 5 --disable-output -d "$work/warm" >/dev/null 2>&1
+source "$(dirname "$0")/pysph-setup.sh"
+warm_pysph
 OMP_NUM_THREADS=$threads /usr/bin/python3 "$example" --openmp --max-steps "$steps" --disable-output -d "$work/pysph" >"$work/pysph.log" 2>&1
 pysph_s=$(sed -n 's/^Run took: \([0-9.e+-]*\) secs.*/\1/p' "$work/pysph.log")
 
-build=build/openmp
-[ -x $build/src/poresph ] || { cmake --preset openmp >/dev/null && cmake --build --preset openmp >/dev/null; }
 OMP_PROC_BIND=spread OMP_PLACES=threads $build/src/poresph run cases/lattice-cylinders-pysph.toml \
   --set run.max_steps="$steps" -o "$work/poresph" --quiet >/dev/null 2>&1
 read -r poresph_s poresph_wall < <(/usr/bin/python3 -c "import json; r = json.load(open('$work/poresph/result.json')); print(r['loop_time_s'], r['wall_time_s'])")

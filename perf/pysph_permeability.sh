@@ -12,23 +12,14 @@
 # it). Both codes use this machine's cores with OpenMP.
 #   usage: perf/pysph_permeability.sh   (from the repository root; about 3 minutes)
 set -euo pipefail
-threads=$(nproc)
-if ! /usr/bin/python3 -c 'import pysph' 2>/dev/null; then
-  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  $sudo apt-get install -y -qq --no-install-recommends python3-pysph >/dev/null
-fi
-example=$(/usr/bin/python3 -c 'import pysph.examples.lattice_cylinders as m; print(m.__file__)')
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-build=build/openmp
-[ -x $build/src/poresph ] || { cmake --preset openmp >/dev/null && cmake --build --preset openmp >/dev/null; }
+source "$(dirname "$0")/pysph-setup.sh"
 
 OMP_PROC_BIND=spread OMP_PLACES=threads $build/src/poresph run cases/lattice-cylinders-pysph.toml \
   --set numerics.particles=fixed --set run.end_time=5000 --set run.steady_tolerance=0.002 \
   --set run.steady_window=100 --set numerics.density_bound=0.2 -o "$work/poresph" --quiet >/dev/null
 
 # PySPH: compile once (a few steps), then the full run with one output at the end.
-OMP_NUM_THREADS=$threads /usr/bin/python3 "$example" --openmp --max-steps 5 --disable-output -d "$work/warm" >/dev/null 2>&1
+warm_pysph
 OMP_NUM_THREADS=$threads /usr/bin/python3 "$example" --openmp --pfreq 1000000 -d "$work/pysph" >"$work/pysph.log" 2>&1
 
 /usr/bin/python3 - "$work" "$threads" <<'PY'

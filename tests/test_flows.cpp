@@ -57,17 +57,24 @@ namespace {
 // Relative error of the measured kinetic-energy decay rate of the 2D
 // Taylor-Green vortex: periodic L x L box, u = -U e^{bt} cos(2 pi x/L)
 // sin(2 pi y/L), b = -8 pi^2 nu / L^2, 40 x 40 particles, Re = 1.
-double taylor_green_error(const char* label, ViscosityForm form, double h_ratio, double xi) {
+// A periodic square of side L = 1 mm, 40 x 40 particles, nu = 1e-6 m^2/s,
+// holding the Taylor-Green vortex of amplitude U, with c = 10 U.
+Scene taylor_green_scene(double U) {
   Scene s;
   s.dim = 2;
-  const int n = 40;
-  const double L = 1e-3, nu = 1e-6, U = 1e-3;
-  s.dx = L / n;
+  const double L = 1e-3, nu = 1e-6;
+  s.dx = L / 40;
   s.box = {L, L, 0};
   s.mu = nu * s.rho0;
   s.c = 10 * U;
   s.initial = "taylor_green";
   s.initial_amplitude = U;
+  return s;
+}
+
+double taylor_green_error(const char* label, ViscosityForm form, double h_ratio, double xi) {
+  Scene s = taylor_green_scene(1e-3);
+  const double L = s.box[0], nu = s.mu / s.rho0;
   s.viscosity = form;
   s.h_ratio = h_ratio;
   s.xi = xi;
@@ -111,16 +118,9 @@ TEST(TaylorGreen, ClearyForm2D) {
 // sound, with it the pressure stays on the exact solution.
 namespace {
 double taylor_green_ns_error(bool convection) {
-  Scene s;
-  s.dim = 2;
-  const int n = 40;
-  const double L = 1e-3, nu = 1e-6, U = 5e-2;
-  s.dx = L / n;
-  s.box = {L, L, 0};
-  s.mu = nu * s.rho0;
-  s.c = 10 * U;
-  s.initial = "taylor_green";
-  s.initial_amplitude = U;
+  const double U = 5e-2;
+  Scene s = taylor_green_scene(U);
+  const double L = s.box[0], nu = s.mu / s.rho0;
   s.fixed_particles = true;
   s.convection = convection;
   Solver<2, WendlandC2<2>> solver(s);

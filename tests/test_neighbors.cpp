@@ -31,14 +31,20 @@ std::set<Pair> brute_force(const std::vector<Vec<D>>& x, const PeriodicBox<D>& b
 }
 
 template <int D>
+Kokkos::View<double* [D], MemorySpace> device_positions(const std::vector<Vec<D>>& xs) {
+  Kokkos::View<double* [D], MemorySpace> x("x", xs.size());
+  auto xh = Kokkos::create_mirror_view(x);
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    for (int d = 0; d < D; ++d) xh(i, d) = xs[i][d];
+  Kokkos::deep_copy(x, xh);
+  return x;
+}
+
+template <int D>
 std::set<Pair> cell_search(const std::vector<Vec<D>>& xs, const PeriodicBox<D>& box, double r, double bin_radius,
                            Traversal traversal) {
   const int n = static_cast<int>(xs.size());
-  Kokkos::View<double* [D], MemorySpace> x("x", n);
-  auto xh = Kokkos::create_mirror_view(x);
-  for (int i = 0; i < n; ++i)
-    for (int d = 0; d < D; ++d) xh(i, d) = xs[i][d];
-  Kokkos::deep_copy(x, xh);
+  const auto x = device_positions<D>(xs);
   CellList<D, ExecutionSpace> cells(box, bin_radius);
   cells.build(ExecutionSpace(), x);
   const int cap = n;
@@ -78,11 +84,7 @@ struct KeepAll {
 template <int D>
 std::set<Pair> verlet_search(const std::vector<Vec<D>>& xs, const PeriodicBox<D>& box, double r, double bin_radius) {
   const int n = static_cast<int>(xs.size());
-  Kokkos::View<double* [D], MemorySpace> x("x", n);
-  auto xh = Kokkos::create_mirror_view(x);
-  for (int i = 0; i < n; ++i)
-    for (int d = 0; d < D; ++d) xh(i, d) = xs[i][d];
-  Kokkos::deep_copy(x, xh);
+  const auto x = device_positions<D>(xs);
   CellList<D, ExecutionSpace> cells(box, bin_radius);
   cells.build(ExecutionSpace(), x);
   VerletList<D, ExecutionSpace> list;

@@ -96,10 +96,12 @@ PAPER_SPH = [(0.012, 3.4e-5), (0.5236, 1.3e-7)]
 def fractions(out, runs):
     res = sorted((json.load(open(f"{r}/result.json")) for r in runs), key=lambda r: r["permeability"]["solid_fraction"])
     c = [r["permeability"]["solid_fraction"] for r in res]
+    dim = res[0]["scene"]["dimension"]
+    exact = "exact: Zick & Homsy, Sangani & Acrivos" if dim == 3 else "exact: Sangani & Acrivos, Drummond & Tahir"
     fig, ax = plt.subplots(figsize=(5, 4))
-    ax.semilogy(c, [r["permeability"]["reference_m2"] for r in res], "s-", mfc="none", label="exact Stokes (" + res[0]["permeability"]["reference_source"].split(" (")[0] + ")")
+    ax.semilogy(c, [r["permeability"]["reference_m2"] for r in res], "s-", mfc="none", label=exact)
     ax.semilogy(c, [r["permeability"]["k_darcy_m2"] for r in res], "o", label="poresph")
-    if res[0]["scene"]["dimension"] == 3:
+    if dim == 3:
         ax.semilogy(*zip(*PAPER_SPH), "x", ms=9, label="Pereira et al. SPH")
     ax.set_xlabel("solid fraction")
     ax.set_ylabel("permeability k [m$^2$]")

@@ -91,6 +91,9 @@ class Solver {
   void rebuild_neighbors();
 
  private:
+  // Calls f with the view of the scene's neighbour search.
+  template <class F>
+  void with_neighbors(F&& f);
   template <class Neighbors>
   void evaluate_forces(const Neighbors& nbrs);
   template <class Neighbors>

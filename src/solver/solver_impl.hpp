@@ -151,11 +151,17 @@ void Solver<D, Kernel, ExecSpace>::evaluate_wall_state(const Neighbors& nbrs) {
 }
 
 template <int D, class Kernel, class ExecSpace>
-void Solver<D, Kernel, ExecSpace>::evaluate_wall_state() {
+template <class F>
+void Solver<D, Kernel, ExecSpace>::with_neighbors(F&& f) {
   if (scene_.neighbors == NeighborSearch::Verlet)
-    evaluate_wall_state(verlet_.view());
+    f(verlet_.view());
   else
-    evaluate_wall_state(cells_->view());
+    f(cells_->view());
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::evaluate_wall_state() {
+  with_neighbors([this](const auto& nbrs) { evaluate_wall_state(nbrs); });
 }
 
 template <int D, class Kernel, class ExecSpace>
@@ -172,10 +178,7 @@ void Solver<D, Kernel, ExecSpace>::evaluate_forces(const Neighbors& nbrs) {
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::evaluate_forces() {
-  if (scene_.neighbors == NeighborSearch::Verlet)
-    evaluate_forces(verlet_.view());
-  else
-    evaluate_forces(cells_->view());
+  with_neighbors([this](const auto& nbrs) { evaluate_forces(nbrs); });
 }
 
 template <int D, class Kernel, class ExecSpace>

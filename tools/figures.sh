@@ -46,7 +46,9 @@ case $fig in
     plot convergence "$out/study" "$out/error-vs-time.png"
     ;;
   fig3b)
-    extra=()
+    # 12 per diameter (74 088 particles, about 6 minutes); the case file's 40
+    # (the paper's 0.1 mm, 2.7 million particles) takes hours on 2 cores.
+    extra=(--set resolution.per_diameter=12)
     [ "$quick" = --quick ] && extra=(--set resolution.per_diameter=8 --set run.end_time=0.002)
     "$poresph" run cases/sphere-3d-L14mm.toml "${extra[@]}" -o "$out/run" --overwrite --quiet
     plot timeseries "$out/run" "$out/fig3b.png"
@@ -97,7 +99,7 @@ case $fig in
     table "${dirs[@]}" | tee "$out/table.md"
     ;;
   slice)
-    extra=(--set output.snapshot_interval=1.0)
+    extra=(--set output.snapshot_interval=1.0 --set resolution.per_diameter=24)
     [ "$quick" = --quick ] && extra+=(--set resolution.per_diameter=8 --set run.end_time=0.002)
     "$poresph" run cases/sphere-3d-c0.155.toml "${extra[@]}" -o "$out/run" --overwrite --quiet
     plot slice "$out/run" "$out/slice.png"

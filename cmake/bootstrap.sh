@@ -31,7 +31,7 @@ case "$mode" in
     cmake --build --preset openmp
     export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
     ./build/openmp/perf/poresph_bench --benchmark_min_time=0.2 \
-      --benchmark_filter='BM_Step<3>/22/0/1|BM_Step<2>/316/0/1|BM_ForceKernel<3>/46/0/1|BM_ForceKernel<2>/316/0/1'
+      --benchmark_filter='BM_Step<3>/22/0/1/0|BM_Step<2>/316/0/1/0|BM_ForceKernel<3>/46/0/1/0|BM_ForceKernel<2>/316/0/1/0'
     ;;
   cuda-build)
     Kokkos_ROOT=$(bash cmake/provide-kokkos-cuda.sh)

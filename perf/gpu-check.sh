@@ -16,7 +16,7 @@ report=${1:-gpu-report.txt}
     echo
     echo "## Harness ($b build)"
     build/$b/perf/poresph_bench --benchmark_min_time=0.3 \
-      --benchmark_filter='BM_(ForceKernel|Binning|Step)<3>/(22|46|100)/0/1' 2>&1 |
+      --benchmark_filter='BM_(ForceKernel|WallKernel|Binning|Step)<3>/(22|46|100)/0/1/0' 2>&1 |
       grep -E 'poresph_backend|^BM_' | sed -E 's/ +bytes_per_particle=[^ ]+//'
   done
 } | tee "$report"

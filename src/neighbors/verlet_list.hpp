@@ -85,7 +85,7 @@ class VerletList {
           },
           Kokkos::Max<int>(longest), total);
       entries_ = total;
-      if (longest <= capacity()) return;
+      if (longest <= capacity() && static_cast<int>(neighbors_.extent(0)) == n) return;
       neighbors_ = Kokkos::View<int**, memory_space>(
           Kokkos::view_alloc(Kokkos::WithoutInitializing, "poresph::verlet_neighbors"), n, longest + longest / 8 + 1);
     }

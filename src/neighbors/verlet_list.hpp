@@ -67,9 +67,13 @@ class VerletList {
   void build(const ExecSpace& space, const CellList<D, ExecSpace>& cells, const PositionView& x,
              const PeriodicBox<D>& box, double radius, const Keep& keep) {
     const int n = static_cast<int>(x.extent(0));
-    if (static_cast<int>(counts_.extent(0)) != n)
+    // A new particle count: rows for every particle before any is written.
+    if (static_cast<int>(counts_.extent(0)) != n) {
       counts_ = Kokkos::View<int*, memory_space>(
           Kokkos::view_alloc(Kokkos::WithoutInitializing, "poresph::verlet_counts"), n);
+      neighbors_ = Kokkos::View<int**, memory_space>(
+          Kokkos::view_alloc(Kokkos::WithoutInitializing, "poresph::verlet_neighbors"), n, capacity());
+    }
     for (;;) {
       for_each_particle(space, "poresph::verlet_build", cells, Traversal::Range,
                         VerletRow<D, memory_space, PositionView, Keep>{cells.view(), x, box, radius * radius, keep,
@@ -85,7 +89,7 @@ class VerletList {
           },
           Kokkos::Max<int>(longest), total);
       entries_ = total;
-      if (longest <= capacity() && static_cast<int>(neighbors_.extent(0)) == n) return;
+      if (longest <= capacity()) return;
       neighbors_ = Kokkos::View<int**, memory_space>(
           Kokkos::view_alloc(Kokkos::WithoutInitializing, "poresph::verlet_neighbors"), n, longest + longest / 8 + 1);
     }

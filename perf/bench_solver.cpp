@@ -72,12 +72,13 @@ void timed(benchmark::State& state, const ExecutionSpace& space, F&& f) {
   }
 }
 
+// steps: solver steps (or force passes) per iteration.
 template <int D>
-void counters(benchmark::State& state, const BenchSolver<D>& solver, double pairs) {
+void counters(benchmark::State& state, const BenchSolver<D>& solver, double pairs, int steps = 1) {
   const double n = solver.particles().n;
   state.counters["particles"] = n;
-  state.counters["particle_steps_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["pairs_per_s"] = benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["particle_steps_per_s"] = benchmark::Counter(n * steps, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["pairs_per_s"] = benchmark::Counter(pairs * steps, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["neighbours_per_particle"] = pairs / n;
   state.counters["bytes_per_particle"] = double(solver.memory_bytes()) / n;
   state.counters["threads"] = ExecutionSpace().concurrency();
@@ -125,13 +126,19 @@ void BM_Binning(benchmark::State& state) {
   counters(state, solver, count_pairs(solver));
 }
 
+// Whole steps as a run takes them: a batch of steps on the device, one
+// read-back of the step state at its end.
+constexpr int batch = 10;
+
 template <int D>
 void BM_Step(benchmark::State& state) {
   BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
   const double pairs = count_pairs(solver);
-  timed(state, solver.space(), [&] { solver.step(); });
-  counters(state, solver, pairs);
+  timed(state, solver.space(), [&] { solver.advance(1e300, batch); });
+  counters(state, solver, pairs, batch);
+  state.counters["steps_per_iteration"] = batch;
   state.counters["rebuilds"] = solver.rebuilds();
+  state.counters["readbacks_per_step"] = double(solver.syncs()) / solver.steps();
 }
 
 // The same scene without its grain: no wall kernel, no wall branches.
@@ -139,8 +146,9 @@ template <int D>
 void BM_StepGrainFree(benchmark::State& state) {
   BenchSolver<D> solver(bench_scene(D, state.range(0), false, true, false, false));
   const double pairs = count_pairs(solver);
-  timed(state, solver.space(), [&] { solver.step(); });
-  counters(state, solver, pairs);
+  timed(state, solver.space(), [&] { solver.advance(1e300, batch); });
+  counters(state, solver, pairs, batch);
+  state.counters["steps_per_iteration"] = batch;
 }
 
 // Sizes ~1e4, 1e5, 1e6 particles.

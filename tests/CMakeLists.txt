@@ -12,6 +12,7 @@ add_executable(poresph_tests
   test_steady_state.cpp
   test_geometry.cpp
   test_guards.cpp
+  test_stepping.cpp
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)

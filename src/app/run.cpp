@@ -204,7 +204,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
         snapshots.write(snapshot(solver));
         next_snapshot += s.snapshot_interval;
       }
-      solver.step(std::min({next_sample, next_snapshot, s.t_end}) - solver.time());
+      solver.advance(std::min({next_sample, next_snapshot, s.t_end}),
+                     s.max_steps > 0 ? s.max_steps - solver.steps() : 0);
       if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
         last_progress = Clock::now();
         const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
@@ -307,7 +308,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << "},\n  \"steps\": " << result.steps << ", \"simulated_time_s\": " << result.simulated_time
     << ", \"wall_time_s\": " << result.wall_time << ", \"loop_time_s\": " << result.loop_time
     << ", \"particle_steps_per_s\": " << throughput << ", \"neighbour_rebuilds\": " << solver.rebuilds()
-    << ",\n  \"final\": {\"kinetic_energy_J\": " << stats.kinetic_energy
+    << ", \"state_readbacks\": " << solver.syncs() << ",\n  \"final\": {\"kinetic_energy_J\": " << stats.kinetic_energy
     << ", \"max_density_deviation\": " << solver.last_step().density_deviation << ", \"mean_velocity_m_per_s\": ["
     << stats.mean[0] << ", " << stats.mean[1] << ", " << stats.mean[2] << "], \"superficial_velocity_m_per_s\": ["
     << stats.superficial[0] << ", " << stats.superficial[1] << ", " << stats.superficial[2] << "]}";

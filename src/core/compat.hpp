@@ -42,6 +42,14 @@ constexpr double pi = 3.14159265358979323846;
 
 }  // namespace compat
 
+// Reducers before 4.0 also join through volatile references (the CUDA
+// backend's shared-memory tree); 4.x dropped them.
+#if KOKKOS_VERSION < 40000
+#define POREPH_KOKKOS_VOLATILE_JOIN 1
+#else
+#define POREPH_KOKKOS_VOLATILE_JOIN 0
+#endif
+
 // Not a Kokkos difference but a compiler one: GCC does not inline the large
 // pair lambdas into the neighbour loops by itself, which keeps the
 // accumulators in memory and costs about half the pair throughput on CPUs.

@@ -53,15 +53,16 @@ KOKKOS_INLINE_FUNCTION double norm2(const Vec<D>& a) {
   return dot(a, a);
 }
 
-// Row i of an (n x D) View as a Vec, and back.
+// Row i of an (n x D) View as a Vec, and back. Forced inline: they sit in
+// the pair loops, where GCC's budget otherwise leaves some as calls.
 template <int D, class View>
-KOKKOS_INLINE_FUNCTION Vec<D> load(const View& view, int i) {
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> load(const View& view, int i) {
   Vec<D> r;
   for (int d = 0; d < D; ++d) r[d] = view(i, d);
   return r;
 }
 template <int D, class View>
-KOKKOS_INLINE_FUNCTION void store(const View& view, int i, const Vec<D>& r) {
+KOKKOS_FORCEINLINE_FUNCTION void store(const View& view, int i, const Vec<D>& r) {
   for (int d = 0; d < D; ++d) view(i, d) = r[d];
 }
 

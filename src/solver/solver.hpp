@@ -1,6 +1,9 @@
 #pragma once
 // The time integrator: position Verlet (symplectic, second order, one force
 // evaluation per step) with an adaptive time step, and the stability guards.
+// Steps run in batches on the device (solver/step_control.hpp): time(),
+// steps() and last_step() are as of the last read-back, at the end of each
+// step() or advance().
 //
 //   x_{n+1/2} = x_n + dt/2 v_n,  v* = v_n + dt/2 a_{n-1/2},  rho_{n+1/2} = rho_n + dt/2 drho_{n-1/2}
 //   a_{n+1/2}, drho_{n+1/2} from the half-step state
@@ -19,6 +22,7 @@
 #include "neighbors/verlet_list.hpp"
 #include "solver/geometry.hpp"
 #include "solver/interactions.hpp"
+#include "solver/step_control.hpp"
 
 namespace poresph {
 
@@ -26,9 +30,6 @@ namespace poresph {
 struct InstabilityError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-enum class DtLimiter { Acoustic, Viscous, Force, EndTime };
-const char* to_string(DtLimiter l);
 
 struct StepInfo {
   double dt = 0.0;
@@ -49,6 +50,10 @@ class Solver {
 
   // Advances one step of at most dt_cap seconds; throws InstabilityError.
   void step(double dt_cap = 1e300);
+  // Advances until time() reaches t_stop (the last step is cut to land on
+  // it) or max_steps more steps were taken (0: no limit), reading the step
+  // state back once per batch of steps; throws InstabilityError.
+  void advance(double t_stop, long max_steps = 0);
 
   const Scene& scene() const { return scene_; }
   const SphModel<D, Kernel>& model() const { return model_; }
@@ -60,14 +65,16 @@ class Solver {
   const VerletList<D, ExecSpace>& verlet_list() const { return verlet_; }
   int fluid_count() const { return nfluid_; }
   int solid_count() const { return nsolid_; }
-  double time() const { return time_; }
-  long steps() const { return steps_; }
+  double time() const { return host_state_().time; }
+  long steps() const { return host_state_().steps; }
+  // Read-backs of the step state so far: one per batch, not one per step.
+  long syncs() const { return syncs_; }
   long rebuilds() const { return rebuilds_; }
   const StepInfo& last_step() const { return info_; }
   double h() const { return model_.kernel.h; }
   double support() const { return Kernel::support_ratio * model_.kernel.h; }
-  // The time step the next step() will take before any cap, and what limits it.
-  std::pair<double, DtLimiter> choose_dt() const;
+  // The adaptive time-step rule of this scene.
+  TimeStepRule time_step_rule() const;
   double viscous_number() const {
     if (scene_.visc_number > 0.0) return scene_.visc_number;
     // Half of the measured stability limits (cases/stress/stability_map.py:
@@ -75,15 +82,13 @@ class Solver {
     // diffusivity of compression modes).
     return scene_.viscosity == ViscosityForm::Cleary ? 0.0625 / 3.0 : 0.0625;
   }
-  // Throws InstabilityError if a fluid particle lies inside a solid.
-  void check_penetration() const;
   // Bytes of device memory held: particle fields and neighbour structures.
   std::size_t memory_bytes() const;
   // Kernel launches of the wall extrapolation so far (zero without solids).
   long wall_kernel_launches() const { return wall_launches_; }
 
   // One pass of the pair kernels (wall state, then density and momentum) on
-  // the current state; step() calls it, benchmarks time it alone.
+  // the current state, outside stepping; benchmarks time it alone.
   void evaluate_forces();
   // The wall pass alone (dummy walls with solids; otherwise nothing).
   void evaluate_wall_state();
@@ -94,13 +99,19 @@ class Solver {
   // Calls f with the view of the scene's neighbour search.
   template <class F>
   void with_neighbors(F&& f);
+  // The pair kernels; a closed gate (a step not taken) makes them return.
   template <class Neighbors>
-  void evaluate_forces(const Neighbors& nbrs);
+  void evaluate_forces(const Neighbors& nbrs, const StepGate<memory_space>& gate);
   template <class Neighbors>
-  void evaluate_wall_state(const Neighbors& nbrs);
-  void half_drift_and_predict(double dt);
-  void finish_step(double dt);
-  [[noreturn]] void fail(const std::string& what, int particle) const;
+  void evaluate_wall_state(const Neighbors& nbrs, const StepGate<memory_space>& gate);
+  // Queues one step on the device; it does nothing once the state is no
+  // longer Running.
+  void enqueue_step(double t_stop);
+  // Steps worth queueing before the next read-back.
+  long batch_size(double t_stop) const;
+  // Reads the step state back (the one host-device transfer of a batch).
+  void sync();
+  [[noreturn]] void fail(StepStatus status) const;
 
   Scene scene_;
   ExecSpace space_;
@@ -109,13 +120,16 @@ class Solver {
   std::unique_ptr<CellList<D, ExecSpace>> cells_;
   VerletList<D, ExecSpace> verlet_;
   Kokkos::View<Shape<D>*, memory_space> shapes_;
+  Kokkos::View<StepState, memory_space> state_;
+  typename Kokkos::View<StepState, memory_space>::HostMirror host_state_;
+  Kokkos::View<StepStats, memory_space> stats_;
+  Kokkos::View<int, memory_space> inside_;
   int nfluid_ = 0, nsolid_ = 0;
-  double time_ = 0.0;
-  long steps_ = 0;
   long rebuilds_ = 0;
   long wall_launches_ = 0;
+  long enqueued_ = 0;
+  long syncs_ = 0;
   double skin_ = 0.0;
-  double drift_since_build_ = 0.0;  // bound on any particle's displacement
   StepInfo info_;
 };
 

@@ -114,6 +114,11 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
   for (std::size_t s = 0; s < scene.solids.size(); ++s) shapes(s) = make_shape<D>(scene.solids[s]);
   Kokkos::deep_copy(shapes_, shapes);
 
+  state_ = Kokkos::View<StepState, memory_space>("poresph::step_state");
+  host_state_ = Kokkos::create_mirror_view(state_);
+  stats_ = Kokkos::View<StepStats, memory_space>("poresph::step_stats");
+  inside_ = Kokkos::View<int, memory_space>("poresph::guard_inside");
+
   skin_ = scene.skin_ratio * support();
   cells_ = std::make_unique<CellList<D, ExecSpace>>(model_.box, support() + skin_);
   rebuild_neighbors();
@@ -123,6 +128,13 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
   double v2 = 0.0, a2 = 0.0;
   Kokkos::parallel_reduce("poresph::initial_state", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
                           SpeedAndAcceleration<D, memory_space>{p_}, Kokkos::Max<double>(v2), Kokkos::Max<double>(a2));
+  StepState& s0 = host_state_();
+  s0 = StepState{};
+  s0.v2 = v2;
+  s0.a2 = a2;
+  s0.limiter = static_cast<int>(DtLimiter::Acoustic);
+  s0.status = Running;
+  Kokkos::deep_copy(state_, host_state_);
   info_.v_max = std::sqrt(v2);
   info_.a_max = std::sqrt(a2);
 }
@@ -137,16 +149,19 @@ void Solver<D, Kernel, ExecSpace>::rebuild_neighbors() {
   if (scene_.neighbors == NeighborSearch::Verlet)
     verlet_.build(space_, *cells_, p_.x, model_.box, support() + skin_,
                   KeepPair<memory_space>{p_.type, model_.wall == WallModel::Dummy});
-  drift_since_build_ = 0.0;
+  if (state_.data() != nullptr)
+    Kokkos::parallel_for("poresph::skin_restored", Kokkos::RangePolicy<ExecSpace>(space_, 0, 1),
+                         SkinRestored<memory_space>{state_});
   ++rebuilds_;
 }
 
 template <int D, class Kernel, class ExecSpace>
 template <class Neighbors>
-void Solver<D, Kernel, ExecSpace>::evaluate_wall_state(const Neighbors& nbrs) {
+void Solver<D, Kernel, ExecSpace>::evaluate_wall_state(const Neighbors& nbrs, const StepGate<memory_space>& gate) {
   if (nsolid_ == 0 || model_.wall != WallModel::Dummy) return;
+  using Body = DummyWallState<D, Kernel, memory_space, Neighbors>;
   for_each_particle(space_, "poresph::dummy_wall_state", *cells_, scene_.traversal,
-                    DummyWallState<D, Kernel, memory_space, Neighbors>{model_, nbrs, p_});
+                    Gated<memory_space, Body>{gate, Body{model_, nbrs, p_}});
   ++wall_launches_;
 }
 
@@ -161,24 +176,26 @@ void Solver<D, Kernel, ExecSpace>::with_neighbors(F&& f) {
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::evaluate_wall_state() {
-  with_neighbors([this](const auto& nbrs) { evaluate_wall_state(nbrs); });
+  with_neighbors([this](const auto& nbrs) { evaluate_wall_state(nbrs, StepGate<memory_space>{}); });
 }
 
 template <int D, class Kernel, class ExecSpace>
 template <class Neighbors>
-void Solver<D, Kernel, ExecSpace>::evaluate_forces(const Neighbors& nbrs) {
-  evaluate_wall_state(nbrs);
+void Solver<D, Kernel, ExecSpace>::evaluate_forces(const Neighbors& nbrs, const StepGate<memory_space>& gate) {
+  evaluate_wall_state(nbrs, gate);
+  using WithSolids = DensityMomentum<D, Kernel, memory_space, Neighbors, true>;
+  using FluidOnly = DensityMomentum<D, Kernel, memory_space, Neighbors, false>;
   if (nsolid_ > 0)
     for_each_particle(space_, "poresph::density_momentum", *cells_, scene_.traversal,
-                      DensityMomentum<D, Kernel, memory_space, Neighbors, true>{model_, nbrs, p_});
+                      Gated<memory_space, WithSolids>{gate, WithSolids{model_, nbrs, p_}});
   else
     for_each_particle(space_, "poresph::density_momentum", *cells_, scene_.traversal,
-                      DensityMomentum<D, Kernel, memory_space, Neighbors, false>{model_, nbrs, p_});
+                      Gated<memory_space, FluidOnly>{gate, FluidOnly{model_, nbrs, p_}});
 }
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::evaluate_forces() {
-  with_neighbors([this](const auto& nbrs) { evaluate_forces(nbrs); });
+  with_neighbors([this](const auto& nbrs) { evaluate_forces(nbrs, StepGate<memory_space>{}); });
 }
 
 template <int D, class Kernel, class ExecSpace>
@@ -187,72 +204,103 @@ std::size_t Solver<D, Kernel, ExecSpace>::memory_bytes() const {
 }
 
 template <int D, class Kernel, class ExecSpace>
-std::pair<double, DtLimiter> Solver<D, Kernel, ExecSpace>::choose_dt() const {
+TimeStepRule Solver<D, Kernel, ExecSpace>::time_step_rule() const {
   const double h = this->h();
   const double nu = scene_.mu / scene_.rho0;
-  const double acoustic = scene_.cfl * h / (scene_.c + info_.v_max);
-  const double viscous = viscous_number() * h * h / nu;
-  const double force = info_.a_max > 0.0 ? scene_.force_number * std::sqrt(h / info_.a_max) : 1e300;
-  if (acoustic <= viscous && acoustic <= force) return {acoustic, DtLimiter::Acoustic};
-  return viscous <= force ? std::make_pair(viscous, DtLimiter::Viscous) : std::make_pair(force, DtLimiter::Force);
+  return {h, scene_.c, scene_.cfl, scene_.force_number, viscous_number() * h * h / nu};
 }
 
 template <int D, class Kernel, class ExecSpace>
-void Solver<D, Kernel, ExecSpace>::half_drift_and_predict(double dt) {
-  Kokkos::parallel_for("poresph::predict", Kokkos::RangePolicy<ExecSpace>(space_, 0, p_.n),
-                       PredictHalfStep<D, memory_space>{p_, model_.box, model_.eos, dt, !scene_.fixed_particles});
-}
-
-template <int D, class Kernel, class ExecSpace>
-void Solver<D, Kernel, ExecSpace>::finish_step(double dt) {
-  double v2 = 0.0, a2 = 0.0, dev = 0.0;
-  int bad = 0;
+void Solver<D, Kernel, ExecSpace>::enqueue_step(double t_stop) {
+  using Single = Kokkos::RangePolicy<ExecSpace>;
   const bool moving = !scene_.fixed_particles;
-  Kokkos::parallel_reduce("poresph::correct", Kokkos::RangePolicy<ExecSpace>(space_, 0, p_.n),
-                          FinishStep<D, memory_space>{p_, model_.box, model_.eos, dt, moving}, Kokkos::Max<double>(v2),
-                          Kokkos::Max<double>(a2), Kokkos::Max<double>(dev), Kokkos::Sum<int>(bad));
-  info_.v_max = std::sqrt(v2);
-  info_.a_max = std::sqrt(a2);
-  info_.density_deviation = dev;
-  if (moving) drift_since_build_ += 0.5 * dt * info_.v_max;
-  if (bad > 0) fail("non-finite velocity, acceleration or density", -1);
-  if (dev > scene_.density_bound)
-    fail("density deviation " + std::to_string(dev) +
-             " exceeds the bound density_bound = " + std::to_string(scene_.density_bound),
-         -2);
+  Kokkos::parallel_for("poresph::begin_step", Single(space_, 0, 1),
+                       BeginStep<memory_space>{state_, time_step_rule(), t_stop, 0.5 * skin_, moving});
+  Kokkos::parallel_for("poresph::predict", Single(space_, 0, p_.n),
+                       PredictHalfStep<D, memory_space>{p_, model_.box, model_.eos, state_, moving});
+  const StepGate<memory_space> gate{state_};
+  with_neighbors([&](const auto& nbrs) { evaluate_forces(nbrs, gate); });
+  Kokkos::parallel_reduce("poresph::correct", Single(space_, 0, p_.n),
+                          FinishStep<D, memory_space>{p_, model_.box, model_.eos, state_, moving},
+                          StepStatsMax<memory_space>{stats_});
+  ++enqueued_;
+  // A fluid particle deeper than half a spacing has crossed the first solid layer.
+  if (shapes_.extent(0) > 0 && scene_.guard_interval > 0 && enqueued_ % scene_.guard_interval == 0)
+    Kokkos::parallel_reduce("poresph::penetration_guard", Single(space_, 0, p_.n),
+                            PenetrationCount<D, memory_space>{p_, shapes_, model_.box, -0.5 * scene_.dx, gate},
+                            Kokkos::Sum<int, memory_space>(inside_));
+  Kokkos::parallel_for("poresph::end_step", Single(space_, 0, 1),
+                       EndStep<memory_space>{state_, stats_, inside_, scene_.density_bound, moving});
+}
+
+template <int D, class Kernel, class ExecSpace>
+long Solver<D, Kernel, ExecSpace>::batch_size(double t_stop) const {
+  // Long batches cost nothing on the device but delay progress output and
+  // the diagnosis of a failure.
+  constexpr double longest = 512;
+  const StepState& s = host_state_();
+  const double v_max = std::sqrt(s.v2);
+  int limiter = 0;
+  const double dt = time_step_rule()(v_max, std::sqrt(s.a2), limiter);
+  // One spare step for a shrinking dt: a step past t_stop is an empty launch.
+  double n = std::ceil((t_stop - s.time) / dt) + 1;
+  // Each step drifts by at most dt v_max: stop near the rebuild.
+  if (!scene_.fixed_particles && v_max > 0.0) n = std::min(n, std::ceil((0.5 * skin_ - s.drift) / (dt * v_max)) + 1);
+  return static_cast<long>(std::max(1.0, std::min(n, longest)));
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::sync() {
+  Kokkos::deep_copy(space_, host_state_, state_);
+  space_.fence();
+  ++syncs_;
+  const StepState& s = host_state_();
+  info_.dt = s.dt;
+  info_.limiter = static_cast<DtLimiter>(s.limiter);
+  info_.v_max = std::sqrt(s.v2);
+  info_.a_max = std::sqrt(s.a2);
+  info_.density_deviation = s.density_deviation;
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::advance(double t_stop, long max_steps) {
+  const long start = steps();
+  for (;;) {
+    const int status = host_state_().status;
+    if (status >= NonFinite) fail(static_cast<StepStatus>(status));
+    if (status == NeedsRebuild)
+      rebuild_neighbors();
+    else if (time() >= t_stop * (1 - 1e-12))
+      return;
+    long n = batch_size(t_stop);
+    if (max_steps > 0) {
+      if (steps() - start >= max_steps) return;
+      n = std::min(n, max_steps - (steps() - start));
+    }
+    for (long k = 0; k < n; ++k) enqueue_step(t_stop);
+    sync();
+  }
 }
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::step(double dt_cap) {
-  const auto [dt_free, limiter] = choose_dt();
-  const double dt = std::min(dt_free, dt_cap);
-  info_.limiter = dt_cap < dt_free ? DtLimiter::EndTime : limiter;
-  info_.dt = dt;
-  half_drift_and_predict(dt);
-  if (!scene_.fixed_particles) drift_since_build_ += 0.5 * dt * info_.v_max;
-  if (drift_since_build_ > 0.5 * skin_) rebuild_neighbors();
-  evaluate_forces();
-  time_ += dt;
-  ++steps_;
-  finish_step(dt);
-  if (nsolid_ > 0 && scene_.guard_interval > 0 && steps_ % scene_.guard_interval == 0) check_penetration();
+  advance(dt_cap < 1e300 ? time() + dt_cap : 1e300, 1);
 }
 
+// Diagnosis: the worst particle for the failed criterion, with its state and
+// nearest solid.
 template <int D, class Kernel, class ExecSpace>
-void Solver<D, Kernel, ExecSpace>::check_penetration() const {
-  if (shapes_.extent(0) == 0) return;
-  // A fluid particle deeper than half a spacing has crossed the first solid layer.
-  int inside = 0;
-  Kokkos::parallel_reduce("poresph::penetration_guard", Kokkos::RangePolicy<ExecSpace>(space_, 0, p_.n),
-                          PenetrationCount<D, memory_space>{p_, shapes_, model_.box, -0.5 * scene_.dx},
-                          Kokkos::Sum<int>(inside));
-  if (inside > 0) fail(std::to_string(inside) + " fluid particle(s) inside a solid", -3);
-}
-
-// Diagnosis: the worst particle for the failed criterion (-1 non-finite,
-// -2 density, -3 penetration), with its state and nearest solid.
-template <int D, class Kernel, class ExecSpace>
-void Solver<D, Kernel, ExecSpace>::fail(const std::string& what, int criterion) const {
+void Solver<D, Kernel, ExecSpace>::fail(StepStatus status) const {
+  std::string what;
+  if (status == NonFinite) {
+    what = "non-finite velocity, acceleration or density";
+  } else if (status == DensityBound) {
+    what = "density deviation " + std::to_string(info_.density_deviation) +
+           " exceeds the bound density_bound = " + std::to_string(scene_.density_bound);
+  } else {
+    auto inside = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), inside_);
+    what = std::to_string(inside()) + " fluid particle(s) inside a solid";
+  }
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.x);
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.v);
   auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.rho);
@@ -275,9 +323,9 @@ void Solver<D, Kernel, ExecSpace>::fail(const std::string& what, int criterion) 
     if (type(i) != Fluid) continue;
     double s = 0.0;
     int which = -1;
-    if (criterion == -1) {
+    if (status == NonFinite) {
       s = std::isfinite(rho(i)) && std::isfinite(norm2(load<D>(v, i))) ? 0.0 : 1.0;
-    } else if (criterion == -2) {
+    } else if (status == DensityBound) {
       s = std::abs(rho(i) / scene_.rho0 - 1.0);
     } else {
       s = -nearest(i, which);
@@ -286,8 +334,8 @@ void Solver<D, Kernel, ExecSpace>::fail(const std::string& what, int criterion) 
   }
   std::ostringstream msg;
   msg.precision(6);
-  msg << "unstable run stopped at step " << steps_ << ", t = " << time_ << " s, dt = " << info_.dt << " s (limited by "
-      << to_string(info_.limiter) << "): " << what;
+  msg << "unstable run stopped at step " << steps() << ", t = " << time() << " s, dt = " << info_.dt
+      << " s (limited by " << to_string(info_.limiter) << "): " << what;
   if (worst >= 0) {
     msg << "; particle " << id(worst) << " (fluid) at (";
     for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << x(worst, d);

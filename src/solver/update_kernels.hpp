@@ -6,6 +6,7 @@
 #include "core/particles.hpp"
 #include "physics/fluid.hpp"
 #include "solver/geometry.hpp"
+#include "solver/step_control.hpp"
 
 namespace poresph {
 
@@ -22,10 +23,11 @@ struct PredictHalfStep {
   Particles<D, Mem> p;
   PeriodicBox<D> box;
   TaitEOS eos;
-  double dt;
+  Kokkos::View<StepState, Mem> state;
   bool moving;
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
-    if (p.type(i) != Fluid) return;
+    if (state().status != Running || p.type(i) != Fluid) return;
+    const double dt = state().dt;
     const Vec<D> v = load<D>(p.v, i);
     store<D>(p.v_start, i, v);
     if (moving) store<D>(p.x, i, box.wrap(load<D>(p.x, i) + (0.5 * dt) * v));
@@ -37,16 +39,17 @@ struct PredictHalfStep {
 };
 
 // Second half: v = v_n + dt a, rho = rho_n + dt drho, x += dt/2 v; reduces
-// max |v|^2, max |a|^2, max |rho/rho0 - 1| and the count of non-finite values.
+// max |v|^2, max |a|^2, max |rho/rho0 - 1| and whether a value is non-finite.
 template <int D, class Mem>
 struct FinishStep {
   Particles<D, Mem> p;
   PeriodicBox<D> box;
   TaitEOS eos;
-  double dt;
+  Kokkos::View<StepState, Mem> state;
   bool moving;
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, double& vm, double& am, double& dm, int& nonfinite) const {
-    if (p.type(i) != Fluid) return;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, StepStats& r) const {
+    if (state().status != Running || p.type(i) != Fluid) return;
+    const double dt = state().dt;
     const Vec<D> a = load<D>(p.a, i);
     const Vec<D> v = load<D>(p.v_start, i) + dt * a;
     store<D>(p.v, i, v);
@@ -54,10 +57,10 @@ struct FinishStep {
     const double rho = p.rho_start(i) + dt * p.drho(i);
     p.set_state(i, rho, eos.pressure(rho));
     const double v2 = norm2(v), a2 = norm2(a);
-    if (!compat::isfinite(v2) || !compat::isfinite(a2) || !compat::isfinite(rho)) ++nonfinite;
-    vm = compat::max(vm, v2);
-    am = compat::max(am, a2);
-    dm = compat::max(dm, compat::fabs(rho * eos.inv_rho0 - 1.0));
+    if (!compat::isfinite(v2) || !compat::isfinite(a2) || !compat::isfinite(rho)) r.non_finite = 1.0;
+    r.v2 = compat::max(r.v2, v2);
+    r.a2 = compat::max(r.a2, a2);
+    r.density_deviation = compat::max(r.density_deviation, compat::fabs(rho * eos.inv_rho0 - 1.0));
   }
 };
 
@@ -79,8 +82,9 @@ struct PenetrationCount {
   Kokkos::View<Shape<D>*, Mem> shapes;
   PeriodicBox<D> box;
   double limit;
+  StepGate<Mem> gate;
   KOKKOS_INLINE_FUNCTION void operator()(const int i, int& count) const {
-    if (p.type(i) != Fluid) return;
+    if (!gate.open() || p.type(i) != Fluid) return;
     const Vec<D> x = load<D>(p.x, i);
     for (int s = 0; s < static_cast<int>(shapes.extent(0)); ++s)
       if (shapes(s).signed_distance(x, box) < limit) {

@@ -1,0 +1,123 @@
+// Batched stepping on the device: a batch gives bit for bit the trajectory of
+// single steps (rebuilds included), lands on its stop time, reads the step
+// state back once per batch, and stops at the very step a guard trips.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "flows.hpp"
+#include "solver/solver_impl.hpp"
+
+using namespace poresph;
+using namespace poresph::testing;
+
+namespace {
+
+using Solver2 = Solver<2, WendlandC2<2>>;
+
+// A channel with moving particles and a small skin: many rebuilds.
+Scene moving_channel() {
+  Scene s = channel(2, 16, WallModel::Dummy, KernelType::WendlandC2, 1.3, 1e-6, 8e-3);
+  s.skin_ratio = 0.02;
+  return s;
+}
+
+// A grain on fixed particles, driven from rest (the permeability set-up).
+Scene fixed_grain() {
+  Scene s;
+  s.dim = 2;
+  s.dx = 5e-4;
+  s.box = {0.014, 0.014, 0};
+  SolidSpec g;
+  g.diameter = 0.004;
+  g.centre = {0.007, 0.007, 0};
+  s.solids = {g};
+  s.body_force = {0, -9.8, 0};
+  s.fixed_particles = true;
+  return s;
+}
+
+void expect_same_state(const Solver2& a, const Solver2& b) {
+  ASSERT_EQ(a.steps(), b.steps());
+  ASSERT_EQ(a.time(), b.time());
+  ASSERT_EQ(a.rebuilds(), b.rebuilds());
+  auto xa = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.particles().x);
+  auto xb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.particles().x);
+  auto va = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.particles().v);
+  auto vb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.particles().v);
+  auto ra = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.particles().rho);
+  auto rb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.particles().rho);
+  for (int i = 0; i < a.particles().n; ++i) {
+    ASSERT_EQ(ra(i), rb(i)) << "particle " << i;
+    for (int d = 0; d < 2; ++d) {
+      ASSERT_EQ(xa(i, d), xb(i, d)) << "particle " << i;
+      ASSERT_EQ(va(i, d), vb(i, d)) << "particle " << i;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Stepping, BatchMatchesSingleStepsBitwise) {
+  for (const Scene& s : {moving_channel(), fixed_grain()}) {
+    Solver2 single(s), batched(s);
+    const long n = 600;
+    for (long k = 0; k < n; ++k) single.step();
+    batched.advance(1e300, n);
+    std::printf("[stepping] %s particles: %ld steps, %ld rebuilds; read-backs %ld single, %ld batched\n",
+                s.fixed_particles ? "fixed" : "moving", n, batched.rebuilds(), single.syncs(), batched.syncs());
+    expect_same_state(single, batched);
+    EXPECT_GE(single.syncs(), n);
+    // One per batch of at most 512 steps, plus two around each rebuild.
+    EXPECT_LE(batched.syncs(), (n + 511) / 512 + 2 * batched.rebuilds());
+    if (!s.fixed_particles) {
+      EXPECT_GT(batched.rebuilds(), 3);
+    }
+  }
+}
+
+TEST(Stepping, AdvanceLandsOnStopTime) {
+  Solver2 solver(fixed_grain());
+  solver.step();
+  const double t_stop = 250.5 * solver.last_step().dt;
+  solver.advance(t_stop);
+  EXPECT_NEAR(solver.time(), t_stop, 1e-12 * t_stop);
+  EXPECT_EQ(solver.last_step().limiter, DtLimiter::EndTime);
+  std::printf("[stepping] %ld steps to t = %.6g s in %ld read-backs\n", solver.steps(), t_stop, solver.syncs());
+  // The constructor's state, the first step, then one batch and at most a
+  // second for a step lost to a shrinking dt.
+  EXPECT_LE(solver.syncs(), 3);
+  const long steps = solver.steps();
+  solver.advance(t_stop);  // already there: nothing to do
+  EXPECT_EQ(solver.steps(), steps);
+}
+
+TEST(Stepping, GuardStopsInsideABatchAtTheFailingStep) {
+  // The density deviation of a grain driven from rest, step by step.
+  Scene s = fixed_grain();
+  Solver2 probe(s);
+  std::vector<double> deviation;
+  for (int k = 0; k < 300; ++k) {
+    probe.step();
+    deviation.push_back(probe.last_step().density_deviation);
+  }
+  s.density_bound = 0.5 * *std::max_element(deviation.begin(), deviation.end());
+  const long failing = 1 +
+                       std::find_if(deviation.begin(), deviation.end(), [&](double d) { return d > s.density_bound; }) -
+                       deviation.begin();
+  ASSERT_GT(failing, 5);
+  Solver2 batched(s);
+  try {
+    batched.advance(1e300, 300);
+    FAIL() << "the density bound " << s.density_bound << " went unnoticed";
+  } catch (const InstabilityError& e) {
+    const std::string what = e.what();
+    std::printf("[stepping] %s\n", what.c_str());
+    EXPECT_NE(what.find("stopped at step " + std::to_string(failing) + ","), std::string::npos);
+    EXPECT_NE(what.find("exceeds the bound density_bound"), std::string::npos);
+  }
+  EXPECT_EQ(batched.steps(), failing);
+  EXPECT_LE(batched.syncs(), 2);
+}

@@ -151,25 +151,32 @@ void BM_StepGrainFree(benchmark::State& state) {
   state.counters["steps_per_iteration"] = batch;
 }
 
-// Sizes ~1e4, 1e5, 1e6 particles.
-void sizes3(benchmark::internal::Benchmark* b) {
+// Sizes ~1e4, 1e5, 1e6 particles in the default variant (team traversal,
+// cell-ordered, Verlet list); sizesN adds, at 1e5, range traversal, unordered
+// particles and the cell stencil instead of the list.
+void default3(benchmark::internal::Benchmark* b) {
   for (int n : {22, 46, 100}) b->Args({n, 0, 1, 0});
-  // Range traversal; unordered particles; the cell stencil instead of the list.
-  for (int n : {46}) b->Args({n, 1, 1, 0})->Args({n, 0, 0, 0})->Args({n, 0, 1, 1});
   b->UseManualTime()->Unit(benchmark::kMillisecond);
 }
-void sizes2(benchmark::internal::Benchmark* b) {
+void default2(benchmark::internal::Benchmark* b) {
   for (int n : {100, 316, 1000}) b->Args({n, 0, 1, 0});
-  for (int n : {316}) b->Args({n, 1, 1, 0})->Args({n, 0, 0, 0})->Args({n, 0, 1, 1});
   b->UseManualTime()->Unit(benchmark::kMillisecond);
+}
+void sizes3(benchmark::internal::Benchmark* b) {
+  default3(b);
+  b->Args({46, 1, 1, 0})->Args({46, 0, 0, 0})->Args({46, 0, 1, 1});
+}
+void sizes2(benchmark::internal::Benchmark* b) {
+  default2(b);
+  b->Args({316, 1, 1, 0})->Args({316, 0, 0, 0})->Args({316, 0, 1, 1});
 }
 
 }  // namespace
 
 BENCHMARK_TEMPLATE(BM_ForceKernel, 3)->Apply(sizes3);
 BENCHMARK_TEMPLATE(BM_ForceKernel, 2)->Apply(sizes2);
-BENCHMARK_TEMPLATE(BM_WallKernel, 3)->Args({46, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_WallKernel, 2)->Args({316, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_WallKernel, 3)->Apply(default3);
+BENCHMARK_TEMPLATE(BM_WallKernel, 2)->Apply(default2);
 BENCHMARK_TEMPLATE(BM_Binning, 3)->Apply(sizes3);
 BENCHMARK_TEMPLATE(BM_Binning, 2)->Apply(sizes2);
 BENCHMARK_TEMPLATE(BM_Step, 3)->Apply(sizes3);

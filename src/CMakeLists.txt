@@ -10,7 +10,10 @@ add_library(poresph_lib
 add_library(poresph::poresph ALIAS poresph_lib)
 set_target_properties(poresph_lib PROPERTIES OUTPUT_NAME poresph)
 target_include_directories(poresph_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(poresph_lib PUBLIC POREPH_BACKEND_${_backend} POREPH_VERSION="${PROJECT_VERSION}")
+# The version as numbers: a quoted string define does not survive nvcc_wrapper.
+target_compile_definitions(poresph_lib PUBLIC POREPH_BACKEND_${_backend} POREPH_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
+                                              POREPH_VERSION_MINOR=${PROJECT_VERSION_MINOR}
+                                              POREPH_VERSION_PATCH=${PROJECT_VERSION_PATCH})
 target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus HDF5::HDF5)
 target_compile_options(poresph_lib PRIVATE -Wall -Wextra)
 

@@ -14,7 +14,7 @@ int main(int argc, char* argv[]) {
       "Kokkos options (--kokkos-num-threads=N, ...) are passed through to Kokkos."};
   app.allow_extras();  // Kokkos' own arguments
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("poresph ") + POREPH_VERSION);
+  app.set_version_flag("--version", "poresph " + poresph::version());
 
   poresph::RunOptions opt;
   std::vector<std::string> overrides;

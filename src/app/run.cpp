@@ -264,7 +264,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   j.precision(10);
   j << "{\n  \"status\": " << json_string(result.status) << ",\n";
   if (!diagnosis.empty()) j << "  \"diagnosis\": " << json_string(diagnosis) << ",\n";
-  j << "  \"poresph_version\": \"" << POREPH_VERSION << "\",\n  \"kokkos_version\": \"" << compat::version_string()
+  j << "  \"poresph_version\": \"" << version() << "\",\n  \"kokkos_version\": \"" << compat::version_string()
     << "\",\n  \"backend\": " << json_string(backend_description()) << ",\n  \"scene\": {\n"
     << "    \"file\": " << json_string(opt.scene_file) << ", \"name\": " << json_string(s.name)
     << ", \"dimension\": " << D << ",\n    \"cell_size_m\": [" << s.box[0] << ", " << s.box[1]

@@ -17,6 +17,12 @@ using ExecutionSpace = Kokkos::DefaultExecutionSpace;
 #endif
 using MemorySpace = ExecutionSpace::memory_space;
 
+// poresph's version, "major.minor.patch".
+inline std::string version() {
+  return std::to_string(POREPH_VERSION_MAJOR) + "." + std::to_string(POREPH_VERSION_MINOR) + "." +
+         std::to_string(POREPH_VERSION_PATCH);
+}
+
 // One line naming the backend, its concurrency and the Kokkos version.
 inline std::string backend_description() {
   return std::string(ExecutionSpace::name()) + " (concurrency " + std::to_string(ExecutionSpace().concurrency()) +

@@ -151,24 +151,24 @@ void BM_StepGrainFree(benchmark::State& state) {
   state.counters["steps_per_iteration"] = batch;
 }
 
-// Sizes ~1e4, 1e5, 1e6 particles in the default variant (team traversal,
-// cell-ordered, Verlet list); sizesN adds, at 1e5, range traversal, unordered
-// particles and the cell stencil instead of the list.
+// Sizes ~1e4, 1e5, 1e6 particles with team and with range traversal (both
+// cell-ordered, Verlet list: which suits a GPU is measured, not assumed);
+// sizesN adds, at 1e5, unordered particles and the cell stencil.
 void default3(benchmark::internal::Benchmark* b) {
-  for (int n : {22, 46, 100}) b->Args({n, 0, 1, 0});
+  for (int n : {22, 46, 100}) b->Args({n, 0, 1, 0})->Args({n, 1, 1, 0});
   b->UseManualTime()->Unit(benchmark::kMillisecond);
 }
 void default2(benchmark::internal::Benchmark* b) {
-  for (int n : {100, 316, 1000}) b->Args({n, 0, 1, 0});
+  for (int n : {100, 316, 1000}) b->Args({n, 0, 1, 0})->Args({n, 1, 1, 0});
   b->UseManualTime()->Unit(benchmark::kMillisecond);
 }
 void sizes3(benchmark::internal::Benchmark* b) {
   default3(b);
-  b->Args({46, 1, 1, 0})->Args({46, 0, 0, 0})->Args({46, 0, 1, 1});
+  b->Args({46, 0, 0, 0})->Args({46, 0, 1, 1});
 }
 void sizes2(benchmark::internal::Benchmark* b) {
   default2(b);
-  b->Args({316, 1, 1, 0})->Args({316, 0, 0, 0})->Args({316, 0, 1, 1});
+  b->Args({316, 0, 0, 0})->Args({316, 0, 1, 1});
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # On a machine with an NVIDIA GPU: the unit suite and the smoke case on the
-# CUDA build, then the 3D harness on the CUDA build and on the OpenMP build
-# (all CPU cores) for comparison, in one go (a few minutes); writes a short
-# report to $1 (default gpu-report.txt) and the harness JSON beside it.
+# CUDA build, then the 3D harness (team and range traversal) on the CUDA
+# build and on the OpenMP build (all CPU cores) for comparison, in one go (a
+# few minutes); writes a short report to $1 (default gpu-report.txt) and the
+# harness JSON beside it.
 # Expects build/cuda and build/openmp built here (bash cmake/bootstrap.sh
 # cuda-build / test); libcudart.so.11.0 beside the binaries or in
 # LD_LIBRARY_PATH. The test binaries run directly, not through ctest, whose
@@ -10,7 +11,7 @@
 set -uo pipefail
 report=${1:-gpu-report.txt}
 dir=$(dirname "$report")
-filter='BM_(ForceKernel|WallKernel|Binning|Step)<3>/(22|46|100)/0/1/0'
+filter='BM_(ForceKernel|WallKernel|Binning|Step)<3>/(22|46|100)/[01]/1/0'
 export OMP_PROC_BIND=spread OMP_PLACES=threads
 {
   echo "# poresph GPU check, $(date -u +%Y-%m-%dT%H:%MZ)"
@@ -28,6 +29,6 @@ export OMP_PROC_BIND=spread OMP_PLACES=threads
     echo "## Harness ($b build)"
     build/$b/perf/poresph_bench --benchmark_min_time=0.3 --benchmark_filter="$filter" \
       --benchmark_out="$dir/bench-$b.json" --benchmark_out_format=json 2>&1 | grep -E 'poresph_backend'
-    python3 perf/harness_report.py --dim 3 "$dir/bench-$b.json" 2>&1
+    for t in team range; do python3 perf/harness_report.py --dim 3 --traversal $t "$dir/bench-$b.json" 2>&1; done
   done
 } | tee "$report"

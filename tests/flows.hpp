@@ -44,6 +44,22 @@ inline Scene channel(int dim, int across, WallModel wall, KernelType kernel, dou
 
 inline double channel_y0(const Scene& s) { return s.solids[0].hi; }
 
+// A 2D grain (D = 4 mm in a 14 mm cell) on fixed particles, driven from rest
+// by gravity: the permeability set-up at test size.
+inline Scene fixed_grain_2d() {
+  Scene s;
+  s.dim = 2;
+  s.dx = 5e-4;
+  s.box = {0.014, 0.014, 0};
+  SolidSpec g;
+  g.diameter = 0.004;
+  g.centre = {0.007, 0.007, 0};
+  s.solids = {g};
+  s.body_force = {0, -9.8, 0};
+  s.fixed_particles = true;
+  return s;
+}
+
 // Plane Poiseuille start-up from rest (body force F, walls at 0 and L).
 inline double poiseuille(double y, double t, double L, double nu, double F) {
   double u = F / (2 * nu) * y * (L - y);

@@ -4,21 +4,13 @@
 
 #include <string>
 
+#include "flows.hpp"
 #include "solver/solver_impl.hpp"
 
 using namespace poresph;
 
 TEST(Guards, FluidParticleInsideGrainStopsWithDiagnosis) {
-  Scene s;
-  s.dim = 2;
-  s.dx = 5e-4;
-  s.box = {0.014, 0.014, 0};
-  SolidSpec g;
-  g.diameter = 0.004;
-  g.centre = {0.007, 0.007, 0};
-  s.solids = {g};
-  s.body_force = {0, -9.8, 0};
-  s.fixed_particles = true;
+  Scene s = poresph::testing::fixed_grain_2d();
   s.guard_interval = 1;
   Solver<2, WendlandC2<2>> solver(s);
   solver.step();  // a clean state passes the guard

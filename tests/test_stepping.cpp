@@ -24,21 +24,6 @@ Scene moving_channel() {
   return s;
 }
 
-// A grain on fixed particles, driven from rest (the permeability set-up).
-Scene fixed_grain() {
-  Scene s;
-  s.dim = 2;
-  s.dx = 5e-4;
-  s.box = {0.014, 0.014, 0};
-  SolidSpec g;
-  g.diameter = 0.004;
-  g.centre = {0.007, 0.007, 0};
-  s.solids = {g};
-  s.body_force = {0, -9.8, 0};
-  s.fixed_particles = true;
-  return s;
-}
-
 void expect_same_state(const Solver2& a, const Solver2& b) {
   ASSERT_EQ(a.steps(), b.steps());
   ASSERT_EQ(a.time(), b.time());
@@ -61,7 +46,7 @@ void expect_same_state(const Solver2& a, const Solver2& b) {
 }  // namespace
 
 TEST(Stepping, BatchMatchesSingleStepsBitwise) {
-  for (const Scene& s : {moving_channel(), fixed_grain()}) {
+  for (const Scene& s : {moving_channel(), fixed_grain_2d()}) {
     Solver2 single(s), batched(s);
     const long n = 600;
     for (long k = 0; k < n; ++k) single.step();
@@ -79,7 +64,7 @@ TEST(Stepping, BatchMatchesSingleStepsBitwise) {
 }
 
 TEST(Stepping, AdvanceLandsOnStopTime) {
-  Solver2 solver(fixed_grain());
+  Solver2 solver(fixed_grain_2d());
   solver.step();
   const double t_stop = 250.5 * solver.last_step().dt;
   solver.advance(t_stop);
@@ -96,7 +81,7 @@ TEST(Stepping, AdvanceLandsOnStopTime) {
 
 TEST(Stepping, GuardStopsInsideABatchAtTheFailingStep) {
   // The density deviation of a grain driven from rest, step by step.
-  Scene s = fixed_grain();
+  Scene s = fixed_grain_2d();
   Solver2 probe(s);
   std::vector<double> deviation;
   for (int k = 0; k < 300; ++k) {

@@ -121,7 +121,7 @@ class Solver {
   VerletList<D, ExecSpace> verlet_;
   Kokkos::View<Shape<D>*, memory_space> shapes_;
   Kokkos::View<StepState, memory_space> state_;
-  typename Kokkos::View<StepState, memory_space>::HostMirror host_state_;
+  Kokkos::View<StepState, Kokkos::HostSpace> host_state_;
   Kokkos::View<StepStats, memory_space> stats_;
   Kokkos::View<int, memory_space> inside_;
   int nfluid_ = 0, nsolid_ = 0;

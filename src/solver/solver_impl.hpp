@@ -115,7 +115,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
   Kokkos::deep_copy(shapes_, shapes);
 
   state_ = Kokkos::View<StepState, memory_space>("poresph::step_state");
-  host_state_ = Kokkos::create_mirror_view(state_);
+  host_state_ = Kokkos::create_mirror_view(Kokkos::HostSpace(), state_);
   stats_ = Kokkos::View<StepStats, memory_space>("poresph::step_stats");
   inside_ = Kokkos::View<int, memory_space>("poresph::guard_inside");
 

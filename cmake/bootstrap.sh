@@ -36,6 +36,10 @@ case "$mode" in
   cuda-build)
     Kokkos_ROOT=$(bash cmake/provide-kokkos-cuda.sh)
     export Kokkos_ROOT NVCC_WRAPPER_DEFAULT_COMPILER=g++-11 PATH=/usr/bin:$PATH
+    # Native Hopper (sm_90) code beside the sm_80 + PTX the Kokkos build
+    # targets, so an H100/H200 runs it without a JIT compilation at each start
+    # (Kokkos 3.4 knows no Hopper arch, and nvcc_wrapper takes one -arch only).
+    export NVCC_APPEND_FLAGS=${NVCC_APPEND_FLAGS--gencode=arch=compute_90,code=sm_90}
     cmake --preset cuda >/dev/null
     cmake --build --preset cuda
     ;;

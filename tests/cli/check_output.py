@@ -43,4 +43,10 @@ mean_u = v[fluid, 1].mean()
 assert abs(mean_u - result["final"]["mean_velocity_m_per_s"][1]) <= 1e-9 * abs(mean_u), (mean_u, result["final"])
 rows = list(csv.DictReader(open(f"{run}/timeseries.csv")))
 assert abs(float(rows[-1]["kinetic_energy_J"]) / ke - 1) < 1e-8
-print(f"read back {len(grids)} snapshots of {n} particles: kinetic energy {ke:.6g} J, mean u_y {mean_u:.4g} m/s")
+# Steps run in device-side batches: the step state is read back about once per
+# output time (sample or snapshot), twice around a rebuild, never per step.
+outputs = len(rows) + len(grids)
+bound = outputs + 2 * result["neighbour_rebuilds"] + 2
+assert result["state_readbacks"] <= bound < result["steps"], (result["state_readbacks"], bound, result["steps"])
+print(f"read back {len(grids)} snapshots of {n} particles: kinetic energy {ke:.6g} J, mean u_y {mean_u:.4g} m/s; "
+      f"{result['state_readbacks']} step-state read-backs in {result['steps']} steps")

@@ -4,7 +4,7 @@
 #   run [CASE.toml]  builds the OpenMP configuration and runs a case
 #   test             builds Serial and OpenMP and runs the whole suite on each
 #   throughput       a few seconds of the performance harness (OpenMP): per-step throughput
-#   cuda-build       compiles the CUDA configuration (CUDA 11.8 + Kokkos 3.4 for sm_80), no GPU needed
+#   cuda-build       compiles the CUDA configuration (CUDA 11.8 + Kokkos 3.4, sm_80 and sm_90), no GPU needed
 # Safe to repeat: nothing is downloaded or rebuilt that is already there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,11 +35,8 @@ case "$mode" in
     ;;
   cuda-build)
     Kokkos_ROOT=$(bash cmake/provide-kokkos-cuda.sh)
-    export Kokkos_ROOT NVCC_WRAPPER_DEFAULT_COMPILER=g++-11 PATH=/usr/bin:$PATH
-    # Native Hopper (sm_90) code beside the sm_80 + PTX the Kokkos build
-    # targets, so an H100/H200 runs it without a JIT compilation at each start
-    # (Kokkos 3.4 knows no Hopper arch, and nvcc_wrapper takes one -arch only).
-    export NVCC_APPEND_FLAGS=${NVCC_APPEND_FLAGS--gencode=arch=compute_90,code=sm_90}
+    export Kokkos_ROOT
+    source cmake/cuda-env.sh
     cmake --preset cuda >/dev/null
     cmake --build --preset cuda
     ;;

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Builds Kokkos 3.4.01 with CUDA (sm_80 code + compute_80 PTX, which the driver
-# compiles for newer GPUs such as the H100) from Debian's trilinos source, with
-# Debian's CUDA 11.8 (non-free nvidia-cuda-toolkit) and g++-11 as host compiler,
-# into a per-machine cache prefix, once. Installs what is missing.
+# Builds Kokkos 3.4.01 with CUDA (sm_80 code + compute_80 PTX, and sm_90 code
+# for Hopper: cmake/cuda-env.sh) from Debian's trilinos source, with Debian's
+# CUDA 11.8 (non-free nvidia-cuda-toolkit) and g++-11 as host compiler, into a
+# per-machine cache prefix, once. Installs what is missing.
 #   usage: cmake/provide-kokkos-cuda.sh [PREFIX]   (prints PREFIX on success)
 set -euo pipefail
-prefix=${1:-${POREPH_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/poresph}/kokkos-3.4.01-cuda-sm80}
+prefix=${1:-${POREPH_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/poresph}/kokkos-3.4.01-cuda-sm80-sm90}
 if [ -f "$prefix/.complete" ]; then echo "$prefix"; exit 0; fi
 sudo=""
 [ "$(id -u)" -ne 0 ] && sudo="sudo"
@@ -24,9 +24,7 @@ trap 'rm -rf "$work"' EXIT
 src=$(bash "$(dirname "$0")/kokkos-source.sh" "$work")
 # nvcc_wrapper's default arch (sm_35) is rejected by CUDA 11.8; the arch comes from Kokkos_ARCH_AMPERE80.
 sed -i 's/^default_arch="sm_35"/default_arch="sm_80"/' "$src/bin/nvcc_wrapper"
-export NVCC_WRAPPER_DEFAULT_COMPILER=g++-11
-# Debian's CUDA 11.8 in /usr/bin, ahead of any other nvcc (13.x cannot build Kokkos 3.4).
-export PATH=/usr/bin:$PATH
+source "$(dirname "$0")/cuda-env.sh"
 echo "poresph: building Kokkos (CUDA) into $prefix" >&2
 cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
   -DCMAKE_CXX_COMPILER="$src/bin/nvcc_wrapper" -DCMAKE_CXX_STANDARD=17 \

@@ -40,6 +40,18 @@ KOKKOS_INLINE_FUNCTION constexpr T max(T a, T b) {
 }
 constexpr double pi = 3.14159265358979323846;
 
+// A policy whose kernels are launched with the functor as a kernel argument.
+// The CUDA backend otherwise copies a functor of 512 bytes or more (the pair
+// kernels' are about 600) into constant memory, after waiting for the last
+// kernel launched that way: a transfer and a host-device synchronisation per
+// launch (Kokkos_Cuda_KernelLaunch.hpp). As an argument (up to 4 KB) a launch
+// needs neither. Other backends ignore the hint; the API is the same in 3.4
+// to 5.x, but it is Experimental, so it is named here once.
+template <class Policy>
+auto light_weight(const Policy& policy) {
+  return Kokkos::Experimental::require(policy, Kokkos::Experimental::WorkItemProperty::HintLightWeight);
+}
+
 }  // namespace compat
 
 // Reducers before 4.0 also join through volatile references (the CUDA

@@ -19,7 +19,7 @@ void for_each_particle(const ExecSpace& space, const std::string& label, const C
     using Policy = Kokkos::TeamPolicy<ExecSpace>;
     using Member = typename Policy::member_type;
     Kokkos::parallel_for(
-        label, Policy(space, cells.cells(), Kokkos::AUTO), KOKKOS_LAMBDA(const Member& team) {
+        label, compat::light_weight(Policy(space, cells.cells(), Kokkos::AUTO)), KOKKOS_LAMBDA(const Member& team) {
           const int c = team.league_rank();
           Kokkos::parallel_for(Kokkos::TeamThreadRange(team, offsets(c), offsets(c + 1)),
                                [&](const int s) { body(particles(s), c); });
@@ -27,7 +27,7 @@ void for_each_particle(const ExecSpace& space, const std::string& label, const C
   } else {
     const auto cell_id = cells.cell_of_particle();
     Kokkos::parallel_for(
-        label, Kokkos::RangePolicy<ExecSpace>(space, 0, static_cast<int>(particles.extent(0))),
+        label, compat::light_weight(Kokkos::RangePolicy<ExecSpace>(space, 0, static_cast<int>(particles.extent(0)))),
         KOKKOS_LAMBDA(const int i) { body(i, cell_id(i)); });
   }
 }

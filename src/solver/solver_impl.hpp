@@ -212,24 +212,24 @@ TimeStepRule Solver<D, Kernel, ExecSpace>::time_step_rule() const {
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::enqueue_step(double t_stop) {
-  using Single = Kokkos::RangePolicy<ExecSpace>;
+  using Range = Kokkos::RangePolicy<ExecSpace>;
   const bool moving = !scene_.fixed_particles;
-  Kokkos::parallel_for("poresph::begin_step", Single(space_, 0, 1),
+  Kokkos::parallel_for("poresph::begin_step", Range(space_, 0, 1),
                        BeginStep<memory_space>{state_, time_step_rule(), t_stop, 0.5 * skin_, moving});
-  Kokkos::parallel_for("poresph::predict", Single(space_, 0, p_.n),
+  Kokkos::parallel_for("poresph::predict", compat::light_weight(Range(space_, 0, p_.n)),
                        PredictHalfStep<D, memory_space>{p_, model_.box, model_.eos, state_, moving});
   const StepGate<memory_space> gate{state_};
   with_neighbors([&](const auto& nbrs) { evaluate_forces(nbrs, gate); });
-  Kokkos::parallel_reduce("poresph::correct", Single(space_, 0, p_.n),
+  Kokkos::parallel_reduce("poresph::correct", compat::light_weight(Range(space_, 0, p_.n)),
                           FinishStep<D, memory_space>{p_, model_.box, model_.eos, state_, moving},
                           StepStatsMax<memory_space>{stats_});
   ++enqueued_;
   // A fluid particle deeper than half a spacing has crossed the first solid layer.
   if (shapes_.extent(0) > 0 && scene_.guard_interval > 0 && enqueued_ % scene_.guard_interval == 0)
-    Kokkos::parallel_reduce("poresph::penetration_guard", Single(space_, 0, p_.n),
+    Kokkos::parallel_reduce("poresph::penetration_guard", compat::light_weight(Range(space_, 0, p_.n)),
                             PenetrationCount<D, memory_space>{p_, shapes_, model_.box, -0.5 * scene_.dx, gate},
                             Kokkos::Sum<int, memory_space>(inside_));
-  Kokkos::parallel_for("poresph::end_step", Single(space_, 0, 1),
+  Kokkos::parallel_for("poresph::end_step", Range(space_, 0, 1),
                        EndStep<memory_space>{state_, stats_, inside_, scene_.density_bound, moving});
 }
 

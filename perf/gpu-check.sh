@@ -11,6 +11,11 @@
 # exists, else those of build/cuda and build/openmp. The test binary
 # runs directly, not through ctest, whose files hold the absolute paths of the
 # machine that built them.
+#
+# From a session lent a GPU: here `bash cmake/bootstrap.sh test && bash
+# cmake/bootstrap.sh cuda-build && bash perf/gpu-bundle.sh`, then the device
+# tool's run with command "bash perf/gpu-check.sh $OUT/gpu-report.txt" and
+# carry ["build/gpu-bundle.tar.xz"].
 set -uo pipefail
 report=${1:-gpu-report.txt}
 dir=$(dirname "$report")

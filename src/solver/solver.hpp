@@ -11,6 +11,7 @@
 //
 // The predicted v* and rho_{n+1/2} carry O(dt^2) errors, so the scheme stays
 // second order with a single pass over the neighbours per step.
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -70,7 +71,11 @@ class Solver {
   // Read-backs of the step state so far: one per batch, not one per step.
   long syncs() const { return syncs_; }
   long rebuilds() const { return rebuilds_; }
-  const StepInfo& last_step() const { return info_; }
+  // The last step taken, from the step state as last read back.
+  StepInfo last_step() const {
+    const StepState& s = host_state_();
+    return {s.dt, static_cast<DtLimiter>(s.limiter), std::sqrt(s.v2), std::sqrt(s.a2), s.density_deviation};
+  }
   double h() const { return model_.kernel.h; }
   double support() const { return Kernel::support_ratio * model_.kernel.h; }
   // The adaptive time-step rule of this scene.
@@ -130,7 +135,6 @@ class Solver {
   long enqueued_ = 0;
   long syncs_ = 0;
   double skin_ = 0.0;
-  StepInfo info_;
 };
 
 }  // namespace poresph

@@ -135,8 +135,6 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
   s0.limiter = static_cast<int>(DtLimiter::Acoustic);
   s0.status = Running;
   Kokkos::deep_copy(state_, host_state_);
-  info_.v_max = std::sqrt(v2);
-  info_.a_max = std::sqrt(a2);
 }
 
 template <int D, class Kernel, class ExecSpace>
@@ -254,12 +252,6 @@ void Solver<D, Kernel, ExecSpace>::sync() {
   Kokkos::deep_copy(space_, host_state_, state_);
   space_.fence();
   ++syncs_;
-  const StepState& s = host_state_();
-  info_.dt = s.dt;
-  info_.limiter = static_cast<DtLimiter>(s.limiter);
-  info_.v_max = std::sqrt(s.v2);
-  info_.a_max = std::sqrt(s.a2);
-  info_.density_deviation = s.density_deviation;
 }
 
 template <int D, class Kernel, class ExecSpace>
@@ -295,7 +287,7 @@ void Solver<D, Kernel, ExecSpace>::fail(StepStatus status) const {
   if (status == NonFinite) {
     what = "non-finite velocity, acceleration or density";
   } else if (status == DensityBound) {
-    what = "density deviation " + std::to_string(info_.density_deviation) +
+    what = "density deviation " + std::to_string(host_state_().density_deviation) +
            " exceeds the bound density_bound = " + std::to_string(scene_.density_bound);
   } else {
     auto inside = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), inside_);
@@ -334,8 +326,8 @@ void Solver<D, Kernel, ExecSpace>::fail(StepStatus status) const {
   }
   std::ostringstream msg;
   msg.precision(6);
-  msg << "unstable run stopped at step " << steps() << ", t = " << time() << " s, dt = " << info_.dt
-      << " s (limited by " << to_string(info_.limiter) << "): " << what;
+  msg << "unstable run stopped at step " << steps() << ", t = " << time() << " s, dt = " << last_step().dt
+      << " s (limited by " << to_string(last_step().limiter) << "): " << what;
   if (worst >= 0) {
     msg << "; particle " << id(worst) << " (fluid) at (";
     for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << x(worst, d);

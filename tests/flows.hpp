@@ -1,5 +1,7 @@
 #pragma once
-// Scenes and exact solutions shared by the verification tests.
+// Scenes, exact solutions and state comparisons shared by the tests.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -43,6 +45,13 @@ inline Scene channel(int dim, int across, WallModel wall, KernelType kernel, dou
 }
 
 inline double channel_y0(const Scene& s) { return s.solids[0].hi; }
+
+// A 2D channel on moving particles with a small skin: frequent rebuilds.
+inline Scene rebuilding_channel_2d() {
+  Scene s = channel(2, 16, WallModel::Dummy, KernelType::WendlandC2, 1.3, 1e-6, 8e-3);
+  s.skin_ratio = 0.02;
+  return s;
+}
 
 // A 2D grain (D = 4 mm in a 14 mm cell) on fixed particles, driven from rest
 // by gravity: the permeability set-up at test size.
@@ -100,6 +109,28 @@ double profile_error(const SolverT& solver, double y0, Exact exact) {
     den += ue * ue;
   }
   return std::sqrt(num / den);
+}
+
+// Two runs in the same state bit for bit: steps, clock, rebuilds, and every
+// particle's position, velocity and density.
+template <class SolverT>
+void expect_same_state(const SolverT& a, const SolverT& b) {
+  ASSERT_EQ(a.steps(), b.steps());
+  ASSERT_EQ(a.time(), b.time());
+  ASSERT_EQ(a.rebuilds(), b.rebuilds());
+  auto xa = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.particles().x);
+  auto xb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.particles().x);
+  auto va = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.particles().v);
+  auto vb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.particles().v);
+  auto ra = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.particles().rho);
+  auto rb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.particles().rho);
+  for (int i = 0; i < a.particles().n; ++i) {
+    ASSERT_EQ(ra(i), rb(i)) << "particle " << i;
+    for (int d = 0; d < SolverT::dimension; ++d) {
+      ASSERT_EQ(xa(i, d), xb(i, d)) << "particle " << i;
+      ASSERT_EQ(va(i, d), vb(i, d)) << "particle " << i;
+    }
+  }
 }
 
 }  // namespace poresph::testing

@@ -76,8 +76,7 @@ TEST(Conservation, RestStaysAtRest) {
 // The Verlet list holds the stencil's pairs in the stencil's order, so both
 // searches give the same sums: bit-identical trajectories across rebuilds.
 TEST(NeighborSearch, VerletListAndCellsAgree) {
-  Scene s = channel(2, 16, WallModel::Dummy, KernelType::WendlandC2, 1.3, 1e-6, 8e-3);
-  s.skin_ratio = 0.02;  // rebuild often
+  const Scene s = rebuilding_channel_2d();
   Scene c = s;
   c.neighbors = NeighborSearch::Cells;
   Solver<2, WendlandC2<2>> verlet(s), cells(c);
@@ -87,14 +86,7 @@ TEST(NeighborSearch, VerletListAndCellsAgree) {
   }
   std::printf("[neighbours] %ld rebuilds in 300 steps\n", verlet.rebuilds());
   ASSERT_GT(verlet.rebuilds(), 3);
-  auto vv = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), verlet.particles().v);
-  auto vc = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cells.particles().v);
-  auto rv = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), verlet.particles().rho);
-  auto rc = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cells.particles().rho);
-  for (int i = 0; i < verlet.particles().n; ++i) {
-    ASSERT_EQ(rv(i), rc(i)) << "particle " << i;
-    for (int d = 0; d < 2; ++d) ASSERT_EQ(vv(i, d), vc(i, d)) << "particle " << i;
-  }
+  expect_same_state(verlet, cells);
 }
 
 TEST(LeaveOut, GrainFreeSceneLaunchesNoWallKernel) {

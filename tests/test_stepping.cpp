@@ -13,40 +13,10 @@
 using namespace poresph;
 using namespace poresph::testing;
 
-namespace {
-
 using Solver2 = Solver<2, WendlandC2<2>>;
 
-// A channel with moving particles and a small skin: many rebuilds.
-Scene moving_channel() {
-  Scene s = channel(2, 16, WallModel::Dummy, KernelType::WendlandC2, 1.3, 1e-6, 8e-3);
-  s.skin_ratio = 0.02;
-  return s;
-}
-
-void expect_same_state(const Solver2& a, const Solver2& b) {
-  ASSERT_EQ(a.steps(), b.steps());
-  ASSERT_EQ(a.time(), b.time());
-  ASSERT_EQ(a.rebuilds(), b.rebuilds());
-  auto xa = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.particles().x);
-  auto xb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.particles().x);
-  auto va = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.particles().v);
-  auto vb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.particles().v);
-  auto ra = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.particles().rho);
-  auto rb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.particles().rho);
-  for (int i = 0; i < a.particles().n; ++i) {
-    ASSERT_EQ(ra(i), rb(i)) << "particle " << i;
-    for (int d = 0; d < 2; ++d) {
-      ASSERT_EQ(xa(i, d), xb(i, d)) << "particle " << i;
-      ASSERT_EQ(va(i, d), vb(i, d)) << "particle " << i;
-    }
-  }
-}
-
-}  // namespace
-
 TEST(Stepping, BatchMatchesSingleStepsBitwise) {
-  for (const Scene& s : {moving_channel(), fixed_grain_2d()}) {
+  for (const Scene& s : {rebuilding_channel_2d(), fixed_grain_2d()}) {
     Solver2 single(s), batched(s);
     const long n = 600;
     for (long k = 0; k < n; ++k) single.step();

@@ -1,7 +1,11 @@
 cmake_minimum_required(VERSION 3.22)
 project(poresph VERSION 0.1.0 DESCRIPTION "SPH permeability of porous media on Kokkos" LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 17)
+# C++17 is the floor (Kokkos 3.4 and 4.x). Kokkos 5 raises it to C++20 through
+# its target's compile features; -DCMAKE_CXX_STANDARD=20 checks that here.
+if(NOT DEFINED CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 17)
+endif()
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -4,7 +4,11 @@
 # Serial+OpenMP once per machine into a cache prefix and that one is used.
 string(TOUPPER "${POREPH_BACKEND}" _poresph_backend)
 
-find_package(Kokkos 3.4 QUIET)
+# No version in find_package: Kokkos 3.x and some 4.x releases install a
+# SameMajorVersion version file, which would reject a 4.x/5.x install against a
+# requested 3.4 (and then quietly fall back to providing 3.4). The floor is
+# checked below instead.
+find_package(Kokkos QUIET)
 if(NOT Kokkos_FOUND)
   if(NOT POREPH_PROVIDE_KOKKOS)
     message(FATAL_ERROR "poresph: no Kokkos found; set Kokkos_ROOT to a Kokkos install or enable POREPH_PROVIDE_KOKKOS")
@@ -19,7 +23,10 @@ if(NOT Kokkos_FOUND)
   if(NOT _poresph_rc EQUAL 0)
     message(FATAL_ERROR "poresph: cmake/provide-kokkos.sh failed (exit ${_poresph_rc})")
   endif()
-  find_package(Kokkos 3.4 REQUIRED PATHS "${_poresph_kokkos_prefix}" NO_DEFAULT_PATH)
+  find_package(Kokkos REQUIRED PATHS "${_poresph_kokkos_prefix}" NO_DEFAULT_PATH)
+endif()
+if(Kokkos_VERSION VERSION_LESS 3.4)
+  message(FATAL_ERROR "poresph: the Kokkos at ${Kokkos_DIR} is ${Kokkos_VERSION}; poresph needs Kokkos 3.4 or newer")
 endif()
 
 if(NOT _poresph_backend STREQUAL "DEFAULT" AND NOT Kokkos_ENABLE_${_poresph_backend})

@@ -122,3 +122,9 @@ set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d_error PROPERTIES FIXT
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
 add_test(NAME ${POREPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${POREPH_EXE}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The build accepts a user's newer-major Kokkos and rejects one before 3.4
+# (configure only, against copies of this build's Kokkos; host backends).
+if(NOT _poresph_backend STREQUAL "CUDA")
+  add_test(NAME ${POREPH_BACKEND}.cmake.kokkos_versions
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/kokkos_versions.sh ${Kokkos_DIR} ${PROJECT_SOURCE_DIR} ${POREPH_BACKEND})
+endif()

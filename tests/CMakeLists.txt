@@ -99,11 +99,12 @@ add_test(NAME ${POREPH_BACKEND}.cli.steady_stop
          COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.end_time=1.0
                  --set run.steady_tolerance=0.01 --set run.steady_window=0.02 -o ${RUNS}/steady --overwrite)
 set_tests_properties(${POREPH_BACKEND}.cli.steady_stop PROPERTIES PASS_REGULAR_EXPRESSION "smoke: steady on")
-# A run driven unstable (all three dt factors far too large) stops with exit 3,
+# A run driven unstable (all four dt factors far too large) stops with exit 3,
 # a one-line diagnosis and a final snapshot of the failing state.
 add_test(NAME ${POREPH_BACKEND}.cli.unstable_diagnosis
          COMMAND ${CLI_DIR}/expect.sh 3 "unstable run stopped at step [0-9]+, t = .*density deviation .* exceeds the bound.*particle [0-9]+ \\(fluid\\) at"
-                 ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.cfl=4 --set numerics.viscous_number=1 --set numerics.force_number=1 -o ${RUNS}/unstable --overwrite --quiet)
+                 ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.cfl=4 --set numerics.viscous_number=1 --set numerics.force_number=1
+                 --set numerics.damping_number=20 -o ${RUNS}/unstable --overwrite --quiet)
 add_test(NAME ${POREPH_BACKEND}.cli.unstable_snapshot
          COMMAND /usr/bin/python3 -c "import json,h5py,sys; r=json.load(open(sys.argv[1]+'/result.json')); assert r['status']=='unstable' and 'permeability' not in r; f=h5py.File(sys.argv[1]+'/snapshot_000001.h5'); assert f.attrs['step']==r['steps'], (f.attrs['step'], r['steps']); print('final snapshot at step', r['steps'])" ${RUNS}/unstable)
 set_tests_properties(${POREPH_BACKEND}.cli.unstable_snapshot PROPERTIES DEPENDS ${POREPH_BACKEND}.cli.unstable_diagnosis)

@@ -72,14 +72,19 @@ case_ grain-on-seam 0 "abs(r['permeability']['relative_error']) < 0.03" grain-on
 case_ grain-touching-boundary 0 "abs(r['permeability']['relative_error']) < 0.03" grain-touching-boundary.toml
 # Near-touching circles (solid fraction 0.766) whose 0.05 mm gap is below one spacing: rejected.
 case_ unresolved-gap 2 "" base-2d.toml --set resolution.spacing=0.00045 --set "cell.size=[0.00405,0.00405]"
-# All three time-step factors far above their limits: the run must stop with a diagnosis.
-case_ dt-too-large 3 "" base-2d.toml --set numerics.cfl=4 --set numerics.viscous_number=1 --set numerics.force_number=1 --set numerics.particles=moving
+# All four time-step factors far above their limits: the run must stop with a diagnosis.
+case_ dt-too-large 3 "" base-2d.toml --set numerics.cfl=4 --set numerics.viscous_number=1 --set numerics.force_number=1 --set numerics.damping_number=20 --set numerics.particles=moving
+# Low viscosity (0.01 Pa s, c = 50 m/s) at the default cfl: viscosity no longer
+# damps the acoustic modes the integrator amplifies, so the acoustic-damping
+# limit must set dt (without it the run stops at t = 0.072 s).
+case_ low-viscosity 0 "r['final']['max_density_deviation'] < 1e-3" base-2d.toml --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.08 --set run.steady_tolerance=0
 # Touching spheres (0.5236): fluid trapped at the contacts; stable and bounded.
 case_ touching-spheres 0 "r['final']['max_density_deviation'] < 0.05 and r['permeability']['k_darcy_m2'] > 0" base-3d.toml
 if [ $reduced = 0 ]; then
-  # Re ~ 10-100, moving particles and Eulerian (fixed with convection):
-  # bounded with Re reported, or stopped at the density bound with a diagnosis.
-  case_ high-reynolds "0|3" "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
+  # Re ~ 100: moving particles stay bounded (since the acoustic-damping
+  # limit); Eulerian (fixed with convection) is bounded with Re reported, or
+  # stopped at the density bound with a diagnosis.
+  case_ high-reynolds 0 "r['permeability']['reynolds'] > 10 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
   case_ high-reynolds-eulerian "0|3" "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=eulerian --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
   # 10^5 steps at rest: no drift of mass, energy or mean density.
   case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0

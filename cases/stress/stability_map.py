@@ -6,7 +6,10 @@ found by bisection, the other factors at their defaults. Each factor is
 probed on a variant where its limit binds, the force factor switched off
 (force_number = 1000) for the other two: the acoustic one at mu = 0.01 Pa s
 (at the scene's 1 Pa s the viscous limit binds first), the viscous one at
-mu = 100 Pa s. The force limit does not bind in weakly compressible flow
+mu = 100 Pa s, the acoustic-damping one at mu = 0.01 Pa s over 0.1 s of
+flow (fixed particles, c = 50 m/s; the others probe moving particles for a
+fixed number of steps, too few to see the slow growth it bounds, so the
+acoustic-damping limit is switched off there). The force limit does not bind in weakly compressible flow
 (it needs accelerations near c^2 / h, 1.5e5 m/s^2 here), so it is probed
 with the acoustic and viscous limits switched off: the force criterion alone
 must then keep the run stable. Prints a Markdown table with each default's
@@ -24,10 +27,16 @@ steps = int(sys.argv[2]) if len(sys.argv) > 2 else 400
 scene = "cases/stress/base-2d.toml"
 # factor key, its default, and what else is raised so it limits dt
 off = "numerics.force_number=1000"
-factors = [("numerics.cfl", 0.2, ["fluid.viscosity=0.01", off]),
+no_damping = "numerics.damping_number=1000"
+factors = [("numerics.cfl", 0.2, ["fluid.viscosity=0.01", off, no_damping]),
            ("numerics.viscous_number", 0.0625, ["fluid.viscosity=100", off]),
            ("numerics.viscous_number", 0.0625 / 3, ["fluid.viscosity=100", "numerics.viscosity=cleary", off]),
-           ("numerics.force_number", 0.03, ["numerics.cfl=1000", "numerics.viscous_number=1000"])]
+           ("numerics.force_number", 0.03, ["numerics.cfl=1000", "numerics.viscous_number=1000", no_damping]),
+           # The slow growth it guards against shows only over thousands of
+           # steps: probed over 0.1 s of fixed-particle flow (about 10^5 steps
+           # at the default), where it is the most sensitive.
+           ("numerics.damping_number", 0.7, ["fluid.viscosity=0.01", "fluid.sound_speed=50", "numerics.cfl=1000", off,
+                                             "numerics.particles=fixed", "run.end_time=0.1", "run.max_steps=100000000"])]
 env = dict(os.environ, OMP_PROC_BIND=os.environ.get("OMP_PROC_BIND", "false"))
 
 

@@ -55,11 +55,11 @@ struct Scene {
   double xi = 0.0;           // viscous constant (Cleary xi); 0 calibrates it on the lattice
   double eta2_ratio = 0.01;  // eta^2 / h^2
   double lj_strength = 0.0;  // paper walls: D [m^2/s^2]; 0 selects c^2
-  // dt = min(cfl h/(c+|v|max), visc_number h^2/nu, force_number sqrt(h/|a|max));
-  // visc_number 0 selects 0.0625 (Morris) or 0.0625/3 (Cleary): half the
-  // measured stability limits.
-  // Each at most half of its measured limit (cases/stress/stability_map.py).
-  double cfl = 0.2, visc_number = 0.0, force_number = 0.03;
+  // dt = min(cfl h/(c+|v|max), visc_number h^2/nu, force_number sqrt(h/|a|max),
+  //          damping_number (nu h^2/c^4)^(1/3));
+  // visc_number 0 selects 0.0625 (Morris) or 0.0625/3 (Cleary). Each factor
+  // is at most half of its measured limit (README "Stability").
+  double cfl = 0.2, visc_number = 0.0, force_number = 0.03, damping_number = 0.7;
   double density_bound = 0.05;  // stop when max |rho/rho0 - 1| exceeds it
   double skin_ratio = 0.1;      // neighbour skin / support radius
   bool reorder = true;          // sort particles by cell at each rebuild

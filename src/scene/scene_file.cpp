@@ -69,6 +69,8 @@ const std::vector<Key>& schema() {
       {"numerics.viscous_number", "number", "", "0.0625 (morris), 0.0208 (cleary)",
        "Viscous time-step factor: dt <= viscous_number h^2 / nu."},
       {"numerics.force_number", "number", "", "0.03", "Force time-step factor: dt <= force_number sqrt(h / |a|max)."},
+      {"numerics.damping_number", "number", "", "0.7",
+       "Acoustic-damping time-step factor: dt <= damping_number (nu h^2 / c^4)^(1/3), binding at low viscosity."},
       {"numerics.density_bound", "number", "", "0.05", "Stop the run when max |rho / rho0 - 1| exceeds it."},
       {"numerics.skin", "number", "", "0.1", "Neighbour-list skin as a fraction of the support radius."},
       {"numerics.reorder", "boolean", "", "true", "Sort particles by cell at each neighbour rebuild."},
@@ -435,6 +437,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto n = get("numerics", "cfl")) s.cfl = positive(n, "numerics.cfl");
   if (auto n = get("numerics", "viscous_number")) s.visc_number = positive(n, "numerics.viscous_number");
   if (auto n = get("numerics", "force_number")) s.force_number = positive(n, "numerics.force_number");
+  if (auto n = get("numerics", "damping_number")) s.damping_number = positive(n, "numerics.damping_number");
   if (auto n = get("numerics", "density_bound")) s.density_bound = positive(n, "numerics.density_bound");
   if (auto n = get("numerics", "skin")) {
     s.skin_ratio = r.number(n, "numerics.skin");

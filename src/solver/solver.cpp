@@ -13,6 +13,8 @@ const char* to_string(DtLimiter l) {
       return "force";
     case DtLimiter::EndTime:
       return "end time";
+    case DtLimiter::Damping:
+      return "acoustic damping";
   }
   return "?";
 }

@@ -205,7 +205,13 @@ template <int D, class Kernel, class ExecSpace>
 TimeStepRule Solver<D, Kernel, ExecSpace>::time_step_rule() const {
   const double h = this->h();
   const double nu = scene_.mu / scene_.rho0;
-  return {h, scene_.c, scene_.cfl, scene_.force_number, viscous_number() * h * h / nu};
+  const double c2 = scene_.c * scene_.c;
+  return {h,
+          scene_.c,
+          scene_.cfl,
+          scene_.force_number,
+          viscous_number() * h * h / nu,
+          scene_.damping_number * std::cbrt(nu * h * h / (c2 * c2))};
 }
 
 template <int D, class Kernel, class ExecSpace>

@@ -11,7 +11,7 @@
 
 namespace poresph {
 
-enum class DtLimiter { Acoustic, Viscous, Force, EndTime };
+enum class DtLimiter { Acoustic, Viscous, Force, EndTime, Damping };
 const char* to_string(DtLimiter l);
 
 // Running steps; Paused (t_stop reached) and NeedsRebuild wait for the host;
@@ -62,17 +62,27 @@ struct StepStatsMax {
   KOKKOS_INLINE_FUNCTION bool references_scalar() const { return false; }
 };
 
-// The adaptive time step: the smallest of the acoustic (CFL), viscous and
-// body-force limits, from the fastest speed and the largest acceleration.
+// The adaptive time step: the smallest of the acoustic (CFL), viscous,
+// body-force and acoustic-damping limits, from the fastest speed and the
+// largest acceleration.
+//
+// The acoustic-damping limit: the integrator (one force evaluation per step,
+// the predictor with the last step's rates) amplifies an undamped acoustic
+// mode of frequency w by about (w dt)^4 / 4 per step, and viscosity damps a
+// mode of wavenumber k by nu k^2 dt. For the shortest modes, k ~ 1/h and
+// w ~ c / h, the run stays stable while (c dt / h)^3 < 4 nu / (c h), so at
+// low viscosity it needs a smaller step than the CFL condition gives.
 struct TimeStepRule {
   double h, c, cfl, force_number;
   double viscous_dt;  // visc_number h^2 / nu [s]
+  double damping_dt;  // damping_number (nu h^2 / c^4)^(1/3) [s]
   KOKKOS_INLINE_FUNCTION double operator()(double v_max, double a_max, int& limiter) const {
     const double acoustic = cfl * h / (c + v_max);
     const double force = a_max > 0.0 ? force_number * compat::sqrt(h / a_max) : 1e300;
     limiter = static_cast<int>(DtLimiter::Acoustic);
     double dt = acoustic;
     if (viscous_dt < dt) dt = viscous_dt, limiter = static_cast<int>(DtLimiter::Viscous);
+    if (damping_dt < dt) dt = damping_dt, limiter = static_cast<int>(DtLimiter::Damping);
     if (force < dt) dt = force, limiter = static_cast<int>(DtLimiter::Force);
     return dt;
   }

@@ -40,7 +40,8 @@ case_() {
   local name=$1 want=$2 check=$3 base=$4
   shift 4
   local start=$(date +%s.%N)
-  "$exe" run "$dir/$base" -o "$out/$name" --quiet "$@" >"$out/$name.log" 2>"$out/$name.err"
+  # A hang is a failure too (exit 124 after 10 minutes).
+  timeout 600 "$exe" run "$dir/$base" -o "$out/$name" --quiet "$@" >"$out/$name.log" 2>"$out/$name.err"
   local status=$? verdict=pass measured=""
   local secs=$(/usr/bin/python3 -c "print(f'{$(date +%s.%N) - $start:.1f}')")
   case "|$want|" in *"|$status|"*) ;; *) verdict=FAIL ;; esac
@@ -74,6 +75,10 @@ case_ grain-touching-boundary 0 "abs(r['permeability']['relative_error']) < 0.03
 case_ unresolved-gap 2 "" base-2d.toml --set resolution.spacing=0.00045 --set "cell.size=[0.00405,0.00405]"
 # All four time-step factors far above their limits: the run must stop with a diagnosis.
 case_ dt-too-large 3 "" base-2d.toml --set numerics.cfl=4 --set numerics.viscous_number=1 --set numerics.force_number=1 --set numerics.damping_number=20 --set numerics.particles=moving
+# A time step that moves particles farther than the neighbour skin allows
+# (moving particles, cfl 1.7, paper walls): dt is capped at the skin and the
+# run stops with a diagnosis (before the cap it rebuilt the lists forever).
+case_ step-past-skin 3 "" base-2d.toml --set numerics.particles=moving --set numerics.wall_model=paper --set numerics.cfl=1.7 --set fluid.viscosity=0.01 --set numerics.force_number=1000 --set numerics.damping_number=1000 --set run.max_steps=300
 # Low viscosity (0.01 Pa s, c = 50 m/s) at the default cfl: viscosity no longer
 # damps the acoustic modes the integrator amplifies, so the acoustic-damping
 # limit must set dt (without it the run stops at t = 0.072 s).
@@ -86,6 +91,10 @@ if [ $reduced = 0 ]; then
   # stopped at the density bound with a diagnosis.
   case_ high-reynolds 0 "r['permeability']['reynolds'] > 10 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
   case_ high-reynolds-eulerian "0|3" "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=eulerian --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
+  # The low-viscosity case at 6 per diameter: dummy walls there have a growing
+  # mode (the paper's walls, 4 and 8 per diameter do not): a stop with a
+  # diagnosis, found and not yet cured (README "Stability").
+  case_ low-viscosity-6-per-diameter "0|3" "r['final']['max_density_deviation'] < 0.05" base-2d.toml --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set resolution.per_diameter=6 --set run.end_time=0.1 --set run.steady_tolerance=0
   # 10^5 steps at rest: no drift of mass, energy or mean density.
   case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
   # 10^5 steps in steady flow on fixed particles: the kinetic energy and the

@@ -56,6 +56,16 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
+// A JSON number, or null for a non-finite value (the state of a run stopped
+// for non-finite values).
+std::string json_number(double x) {
+  if (!std::isfinite(x)) return "null";
+  std::ostringstream o;
+  o.precision(10);
+  o << x;
+  return o.str();
+}
+
 // What a grain scene's permeability is compared with: porosities, the
 // Reynolds number of the last sample, and the exact reference for a single
 // grain in the periodic cell (simple cubic or square array).
@@ -225,6 +235,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     result.status = "unstable";
     diagnosis = e.what();
     result.exit_code = 3;
+    // "final" is the failing state, not the last sample before it.
+    stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
     snapshots.write(snapshot(solver));  // the failing state, for ParaView
   }
   if (progress) std::fprintf(stderr, "\n");
@@ -308,10 +320,12 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << "},\n  \"steps\": " << result.steps << ", \"simulated_time_s\": " << result.simulated_time
     << ", \"wall_time_s\": " << result.wall_time << ", \"loop_time_s\": " << result.loop_time
     << ", \"particle_steps_per_s\": " << throughput << ", \"neighbour_rebuilds\": " << solver.rebuilds()
-    << ", \"state_readbacks\": " << solver.syncs() << ",\n  \"final\": {\"kinetic_energy_J\": " << stats.kinetic_energy
-    << ", \"max_density_deviation\": " << solver.last_step().density_deviation << ", \"mean_velocity_m_per_s\": ["
-    << stats.mean[0] << ", " << stats.mean[1] << ", " << stats.mean[2] << "], \"superficial_velocity_m_per_s\": ["
-    << stats.superficial[0] << ", " << stats.superficial[1] << ", " << stats.superficial[2] << "]}";
+    << ", \"state_readbacks\": " << solver.syncs()
+    << ",\n  \"final\": {\"kinetic_energy_J\": " << json_number(stats.kinetic_energy)
+    << ", \"max_density_deviation\": " << json_number(solver.last_step().density_deviation)
+    << ", \"mean_velocity_m_per_s\": [" << json_number(stats.mean[0]) << ", " << json_number(stats.mean[1]) << ", "
+    << json_number(stats.mean[2]) << "], \"superficial_velocity_m_per_s\": [" << json_number(stats.superficial[0])
+    << ", " << json_number(stats.superficial[1]) << ", " << json_number(stats.superficial[2]) << "]}";
   if (steady.fit().valid)
     j << ",\n  \"steady_fit\": {\"u_inf_m_per_s\": " << steady.fit().u_inf
       << ", \"sigma_m_per_s\": " << steady.fit().sigma << ", \"tau_s\": " << steady.fit().tau << "}";

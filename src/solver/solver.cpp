@@ -15,6 +15,8 @@ const char* to_string(DtLimiter l) {
       return "end time";
     case DtLimiter::Damping:
       return "acoustic damping";
+    case DtLimiter::Skin:
+      return "neighbour skin";
   }
   return "?";
 }

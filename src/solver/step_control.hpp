@@ -11,7 +11,7 @@
 
 namespace poresph {
 
-enum class DtLimiter { Acoustic, Viscous, Force, EndTime, Damping };
+enum class DtLimiter { Acoustic, Viscous, Force, EndTime, Damping, Skin };
 const char* to_string(DtLimiter l);
 
 // Running steps; Paused (t_stop reached) and NeedsRebuild wait for the host;
@@ -107,8 +107,10 @@ struct Gated {
 };
 
 // Opens a step (one thread): resumes a pause whose end time moved on, stops
-// at t_stop, asks for a rebuild before the skin could be spent, then chooses
-// dt (capped at t_stop) and books the first half drift.
+// at t_stop, chooses dt (capped at t_stop, and so that one step moves no
+// particle farther than the skin allows: else fresh lists could not take it
+// either, and the run would rebuild forever), asks for a rebuild before the
+// skin could be spent, and books the first half drift.
 template <class Mem>
 struct BeginStep {
   Kokkos::View<StepState, Mem> state;
@@ -127,6 +129,7 @@ struct BeginStep {
     const double v_max = compat::sqrt(s.v2);
     int limiter = 0;
     double dt = rule(v_max, compat::sqrt(s.a2), limiter);
+    if (moving && dt * v_max > half_skin) dt = half_skin / v_max, limiter = static_cast<int>(DtLimiter::Skin);
     if (t_stop - s.time < dt) dt = t_stop - s.time, limiter = static_cast<int>(DtLimiter::EndTime);
     if (moving && s.drift + 0.5 * dt * v_max > half_skin) {
       s.status = NeedsRebuild;

@@ -1,6 +1,7 @@
 // Batched stepping on the device: a batch gives bit for bit the trajectory of
 // single steps (rebuilds included), lands on its stop time, reads the step
-// state back once per batch, and stops at the very step a guard trips.
+// state back once per batch, stops at the very step a guard trips, and makes
+// progress when one step would spend the whole neighbour skin.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,4 +76,20 @@ TEST(Stepping, GuardStopsInsideABatchAtTheFailingStep) {
   }
   EXPECT_EQ(batched.steps(), failing);
   EXPECT_LE(batched.syncs(), 2);
+}
+
+TEST(Stepping, StepLongerThanTheSkinIsCapped) {
+  // A skin so thin that every step of the moving channel would spend it: the
+  // step is capped at the skin and the lists are rebuilt each step, where a
+  // step the fresh lists cannot take used to make advance() rebuild forever.
+  Scene s = rebuilding_channel_2d();
+  s.skin_ratio = 1e-6;
+  Solver2 solver(s);
+  const long n = 20;
+  solver.advance(1e300, n);
+  std::printf("[stepping] skin 1e-6 of the support: %ld steps, %ld rebuilds, dt %.3g s (%s)\n", solver.steps(),
+              solver.rebuilds(), solver.last_step().dt, to_string(solver.last_step().limiter));
+  EXPECT_EQ(solver.steps(), n);
+  EXPECT_EQ(solver.last_step().limiter, DtLimiter::Skin);
+  EXPECT_GE(solver.rebuilds(), n - 2);
 }

@@ -13,6 +13,7 @@ add_executable(poresph_tests
   test_geometry.cpp
   test_guards.cpp
   test_stepping.cpp
+  test_modes.cpp
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)

@@ -1,0 +1,93 @@
+// Linear stability of the semi-discrete system, free of any time step: the
+// Jacobian of (a, drho/dt) with respect to (v, rho) on fixed particles at
+// rest, by finite differences of the pair kernels, and its eigenvalues. An
+// eigenvalue with a positive real part is a mode that grows whatever dt is.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "flows.hpp"
+#include "solver/solver_impl.hpp"
+#include "solver/update_kernels.hpp"
+
+using namespace poresph;
+
+namespace {
+
+// The largest real part of the eigenvalues [1/s] of a scene on fixed
+// particles at rest.
+double largest_growth_rate(const Scene& s) {
+  Solver<2, WendlandC2<2>> solver(s);
+  const auto& p = solver.particles();
+  auto type = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.type);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.v);
+  auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.rho);
+  auto pressure = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.p);
+  std::vector<int> fluid;
+  for (int i = 0; i < p.n; ++i)
+    if (type(i) == Fluid) fluid.push_back(i);
+  const int n = static_cast<int>(fluid.size());
+  const TaitEOS eos = solver.model().eos;
+  // Density in velocity units (rho c / rho0), so that the matrix is balanced.
+  const double scale = s.c / s.rho0;
+  auto upload = [&] {
+    Kokkos::deep_copy(p.v, v);
+    Kokkos::deep_copy(p.rho, rho);
+    Kokkos::deep_copy(p.p, pressure);
+    Kokkos::parallel_for("test::derive_state", Kokkos::RangePolicy<ExecutionSpace>(0, p.n),
+                         DeriveState<2, MemorySpace>{p});
+  };
+  auto rates = [&](Eigen::VectorXd& out) {
+    upload();
+    solver.evaluate_forces();
+    auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.a);
+    auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.drho);
+    for (int k = 0; k < n; ++k) {
+      out[3 * k] = a(fluid[k], 0);
+      out[3 * k + 1] = a(fluid[k], 1);
+      out[3 * k + 2] = drho(fluid[k]) * scale;
+    }
+  };
+  Eigen::MatrixXd jacobian(3 * n, 3 * n);
+  Eigen::VectorXd base(3 * n), perturbed(3 * n);
+  rates(base);
+  const double dv = 1e-6;  // [m/s]; the system is linear about rest
+  for (int col = 0; col < 3 * n; ++col) {
+    const int i = fluid[col / 3], comp = col % 3;
+    auto shift = [&](double sign) {
+      if (comp < 2) {
+        v(i, comp) += sign * dv;
+      } else {
+        rho(i) += sign * dv / scale;
+        pressure(i) = eos.pressure(rho(i));
+      }
+    };
+    shift(1.0);
+    rates(perturbed);
+    jacobian.col(col) = (perturbed - base) / dv;
+    shift(-1.0);
+  }
+  const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(jacobian, false).eigenvalues();
+  double growth = -1e300;
+  for (int k = 0; k < lambda.size(); ++k) growth = std::max(growth, lambda[k].real());
+  return growth;
+}
+
+}  // namespace
+
+TEST(LinearModes, FixedParticlesAtUnitViscosityAreDamped) {
+  // The 2D permeability set-up (D = 4 mm in a 14 mm cell, mu = 1 Pa s,
+  // c = 10 m/s) at rest, at 6 per diameter, where the volume-matched grain
+  // has single-particle spikes: every mode decays or is neutral (the uniform
+  // density shift has a zero eigenvalue). At mu = 0.01 Pa s and c = 50 m/s
+  // the same Jacobian has modes growing at 177 /s (README "Stability").
+  Scene s = poresph::testing::fixed_grain_2d();
+  s.dx = 0.004 / 6;
+  s.body_force = {0, 0, 0};
+  const double growth = largest_growth_rate(s);
+  std::printf("[modes] mu = 1 Pa s, 6 per diameter: largest growth rate %.3g /s\n", growth);
+  EXPECT_LT(growth, 1e-2);
+}

@@ -91,9 +91,9 @@ if [ $reduced = 0 ]; then
   # stopped at the density bound with a diagnosis.
   case_ high-reynolds 0 "r['permeability']['reynolds'] > 10 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
   case_ high-reynolds-eulerian "0|3" "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=eulerian --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
-  # The low-viscosity case at 6 per diameter: dummy walls there have a growing
-  # mode (the paper's walls, 4 and 8 per diameter do not): a stop with a
-  # diagnosis, found and not yet cured (README "Stability").
+  # The low-viscosity case at 6 per diameter: dummy walls there have an
+  # acoustic mode growing at 177 /s whatever dt is (test LinearModes' Jacobian):
+  # a stop with a diagnosis, found and not yet cured (README "Stability").
   case_ low-viscosity-6-per-diameter "0|3" "r['final']['max_density_deviation'] < 0.05" base-2d.toml --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set resolution.per_diameter=6 --set run.end_time=0.1 --set run.steady_tolerance=0
   # 10^5 steps at rest: no drift of mass, energy or mean density.
   case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0

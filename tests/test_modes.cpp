@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cstdio>
-#include <string>
 #include <vector>
 
 #include "flows.hpp"

@@ -9,8 +9,9 @@ probed on a variant where its limit binds, the force factor switched off
 mu = 100 Pa s, the acoustic-damping one at mu = 0.01 Pa s over 0.1 s of
 flow (fixed particles, c = 50 m/s; the others probe moving particles for a
 fixed number of steps, too few to see the slow growth it bounds, so the
-acoustic-damping limit is switched off there). The force limit does not bind in weakly compressible flow
-(it needs accelerations near c^2 / h, 1.5e5 m/s^2 here), so it is probed
+acoustic-damping limit is switched off there). The force limit does not
+bind in weakly compressible flow (it needs accelerations near c^2 / h,
+1.5e5 m/s^2 here), so it is probed
 with the acoustic and viscous limits switched off: the force criterion alone
 must then keep the run stable. Prints a Markdown table with each default's
 margin; exits non-zero if a default exceeds half of its limit.

@@ -82,12 +82,31 @@ TEST(LinearModes, FixedParticlesAtUnitViscosityAreDamped) {
   // The 2D permeability set-up (D = 4 mm in a 14 mm cell, mu = 1 Pa s,
   // c = 10 m/s) at rest, at 6 per diameter, where the volume-matched grain
   // has single-particle spikes: every mode decays or is neutral (the uniform
-  // density shift has a zero eigenvalue). At mu = 0.01 Pa s and c = 50 m/s
-  // the same Jacobian has modes growing at 177 /s (README "Stability").
+  // density shift has a zero eigenvalue).
   Scene s = poresph::testing::fixed_grain_2d();
   s.dx = 0.004 / 6;
   s.body_force = {0, 0, 0};
   const double growth = largest_growth_rate(s);
   std::printf("[modes] mu = 1 Pa s, 6 per diameter: largest growth rate %.3g /s\n", growth);
   EXPECT_LT(growth, 1e-2);
+}
+
+TEST(LinearModes, DummyWallsDoNotFeedAcousticModesAtLowViscosity) {
+  // mu = 0.01 Pa s, c = 50 m/s: viscosity barely damps the cell's acoustic
+  // modes, so any energy the walls feed in shows. Before the dummy particles
+  // handed their compression back to the fluid (DummyWallState), a 2.8 kHz
+  // mode grew at 177 /s here (97 /s with the "inside" grain, 25.5 /s at 8
+  // per diameter).
+  for (const bool matched : {true, false}) {
+    Scene s = poresph::testing::fixed_grain_2d();
+    s.dx = 0.004 / 6;
+    s.mu = 0.01;
+    s.c = 50.0;
+    s.matched_grain_volume = matched;
+    s.body_force = {0, 0, 0};
+    const double growth = largest_growth_rate(s);
+    std::printf("[modes] mu = 0.01 Pa s, c = 50 m/s, 6 per diameter, %s grain: largest growth rate %.3g /s\n",
+                matched ? "volume-matched" : "inside", growth);
+    EXPECT_LT(growth, 1e-2);
+  }
 }

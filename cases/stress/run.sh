@@ -53,7 +53,7 @@ case_() {
     if [ -n "$check" ] && [ "$(json "$out/$name/result.json" "bool($check)")" != "True" ]; then verdict=FAIL; fi
   fi
   [ "$verdict" = pass ] || failures=$((failures + 1))
-  printf '%-26s %-5s exit %d  %6ss  %s\n' "$name" "$verdict" "$status" "$secs" "$measured"
+  printf '%-28s %-5s exit %d  %6ss  %s\n' "$name" "$verdict" "$status" "$secs" "$measured"
 }
 
 echo "poresph stress suite ($([ $reduced = 1 ] && echo reduced || echo full)), $exe"
@@ -83,6 +83,10 @@ case_ step-past-skin 3 "" base-2d.toml --set numerics.particles=moving --set num
 # damps the acoustic modes the integrator amplifies, so the acoustic-damping
 # limit must set dt (without it the run stops at t = 0.072 s).
 case_ low-viscosity 0 "r['final']['max_density_deviation'] < 1e-3" base-2d.toml --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.08 --set run.steady_tolerance=0
+# The same at 6 per diameter, where the dummy walls fed an acoustic mode
+# growing at 177 /s whatever dt was (stopped at t = 0.055 s) until the dummy
+# particles handed their compression back to the fluid (test LinearModes).
+case_ low-viscosity-6-per-diameter 0 "r['final']['max_density_deviation'] < 1e-3" base-2d.toml --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set resolution.per_diameter=6 --set run.end_time=0.1 --set run.steady_tolerance=0
 # Touching spheres (0.5236): fluid trapped at the contacts; stable and bounded.
 case_ touching-spheres 0 "r['final']['max_density_deviation'] < 0.05 and r['permeability']['k_darcy_m2'] > 0" base-3d.toml
 if [ $reduced = 0 ]; then
@@ -91,10 +95,6 @@ if [ $reduced = 0 ]; then
   # stopped at the density bound with a diagnosis.
   case_ high-reynolds 0 "r['permeability']['reynolds'] > 10 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
   case_ high-reynolds-eulerian "0|3" "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=eulerian --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
-  # The low-viscosity case at 6 per diameter: dummy walls there have an
-  # acoustic mode growing at 177 /s whatever dt is (test LinearModes' Jacobian):
-  # a stop with a diagnosis, found and not yet cured (README "Stability").
-  case_ low-viscosity-6-per-diameter "0|3" "r['final']['max_density_deviation'] < 0.05" base-2d.toml --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set resolution.per_diameter=6 --set run.end_time=0.1 --set run.steady_tolerance=0
   # 10^5 steps at rest: no drift of mass, energy or mean density.
   case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
   # 10^5 steps in steady flow on fixed particles: the kinetic energy and the

@@ -60,7 +60,7 @@ struct Particles {
   vec_view a;             // acceleration [m/s^2]
   scalar_view rho;        // density [kg/m^3]
   scalar_view rho_start;  // density at the start of the step
-  scalar_view drho;       // density rate [kg/m^3/s]
+  scalar_view drho;       // density rate [kg/m^3/s]; dummy particles: see DummyWallState
   scalar_view p;          // pressure [Pa]
   // Derived from rho and p by set_state, so that the pair loops divide less.
   scalar_view inv_rho;      // 1 / rho [m^3/kg]

@@ -78,8 +78,10 @@ struct DensityMomentum {
         acc += model.repulsion.accel(r, r2);
       } else {
         // Dummy particles: extrapolated pressure and mirrored velocity in the
-        // momentum equation, the wall's own velocity in the continuity equation.
+        // momentum equation, the wall's own velocity in the continuity equation,
+        // plus this particle's share of the dummy's compression (DummyWallState).
         drho += model.mass * dot(vi - load<D>(p.v_start, j), r) * f;
+        drho += model.kernel.value(compat::sqrt(r2)) * p.drho(j);
         acc -= (model.mass * (pi_rho2 + p.p_over_rho2(j)) * f) * r;
         acc += model.viscosity.accel(model.mass, inv_rhoi, inv_rhoj, vij, r, r2, f);
       }
@@ -92,6 +94,13 @@ struct DensityMomentum {
 // Adami, Hu & Adams (2012) dummy particles: pressure extrapolated from the
 // fluid neighbours with the body-force term, density from the inverse equation
 // of state, and the velocity mirrored, 2 v_wall - v_fluid, for no-slip.
+// The extrapolated pressure p_w = sum_k W_wk p_k / sum_k W_wk does work on the
+// fluid's discrete flux into the dummy, Q_w = sum_k m (v_k - v_wall) . grad_k
+// W_kw, and no density stored that energy: at low viscosity this drove an
+// acoustic mode (177 /s, README "Stability"). Handing Q_w back, with the
+// pressure's weights, to the fluid that sets p_w, drho_k += W_wk Q_w / sum_k
+// W_wk, makes the linearised fluid-dummy coupling conserve energy. Q_w -> 0
+// in the continuum limit (no flux through a wall). drho(w) keeps Q_w / sum W.
 template <int D, class Kernel, class Mem, class Neighbors>
 struct DummyWallState {
   SphModel<D, Kernel> model;
@@ -101,26 +110,31 @@ struct DummyWallState {
   KOKKOS_INLINE_FUNCTION void operator()(const int i, const int cell) const {
     if (p.type(i) != Solid) return;
     const Vec<D> xi = load<D>(p.x, i);
-    double sum_w = 0.0, sum_pw = 0.0;
+    double sum_w = 0.0, sum_pw = 0.0, flux = 0.0;
     Vec<D> sum_rho_r_w = Vec<D>::zero(), sum_v_w = Vec<D>::zero();
+    const Vec<D> v_wall = load<D>(p.v_start, i);
     nbrs.for_each_neighbor_of(i, cell, [&](const int j) POREPH_INLINE_LAMBDA {
       if (p.type(j) != Fluid) return;
       const Vec<D> r = model.box.separation(xi, load<D>(p.x, j));
       const double r2 = norm2(r);
       if (r2 >= model.support2) return;
-      const double w = model.kernel.value(compat::sqrt(r2));
+      const double rij = compat::sqrt(r2);
+      const double w = model.kernel.value(rij);
       sum_w += w;
       sum_pw += p.p(j) * w;
       sum_rho_r_w += (p.rho(j) * w) * r;
-      sum_v_w += w * load<D>(p.v, j);
+      const Vec<D> vj = load<D>(p.v, j);
+      sum_v_w += w * vj;
+      flux -= model.mass * dot(vj - v_wall, r) * model.kernel.grad_factor(rij);  // r = x_w - x_k
     });
-    const Vec<D> v_wall = load<D>(p.v_start, i);
     if (sum_w > 0.0) {
+      p.drho(i) = flux / sum_w;
       // Tension beyond -p0/2 would map to a near-zero density: clamp it.
       const double pw = compat::max((sum_pw + dot(model.g, sum_rho_r_w)) / sum_w, -0.5 * model.eos.p0);
       p.set_state(i, model.eos.density(pw), pw);
       store<D>(p.v, i, 2.0 * v_wall - (1.0 / sum_w) * sum_v_w);
     } else {
+      p.drho(i) = 0.0;
       p.set_state(i, model.eos.rho0, 0.0);
       store<D>(p.v, i, v_wall);
     }

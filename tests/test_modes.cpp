@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <complex>
 #include <cstdio>
 #include <vector>
 
@@ -17,9 +18,8 @@ using namespace poresph;
 
 namespace {
 
-// The largest real part of the eigenvalues [1/s] of a scene on fixed
-// particles at rest.
-double largest_growth_rate(const Scene& s) {
+// The eigenvalues [1/s] of a 2D scene on fixed particles at rest.
+Eigen::VectorXcd eigenvalues(const Scene& s) {
   Solver<2, WendlandC2<2>> solver(s);
   const auto& p = solver.particles();
   auto type = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.type);
@@ -70,10 +70,23 @@ double largest_growth_rate(const Scene& s) {
     jacobian.col(col) = (perturbed - base) / dv;
     shift(-1.0);
   }
-  const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(jacobian, false).eigenvalues();
+  return Eigen::EigenSolver<Eigen::MatrixXd>(jacobian, false).eigenvalues();
+}
+
+// The largest real part of the eigenvalues [1/s].
+double largest_growth_rate(const Scene& s) {
+  const Eigen::VectorXcd lambda = eigenvalues(s);
   double growth = -1e300;
   for (int k = 0; k < lambda.size(); ++k) growth = std::max(growth, lambda[k].real());
   return growth;
+}
+
+// The eigenvalue whose frequency is closest to omega [rad/s].
+std::complex<double> mode_near(const Eigen::VectorXcd& lambda, double omega) {
+  int best = 0;
+  for (int k = 1; k < lambda.size(); ++k)
+    if (std::abs(lambda[k].imag() - omega) < std::abs(lambda[best].imag() - omega)) best = k;
+  return lambda[best];
 }
 
 }  // namespace
@@ -109,4 +122,33 @@ TEST(LinearModes, DummyWallsDoNotFeedAcousticModesAtLowViscosity) {
                 matched ? "volume-matched" : "inside", growth);
     EXPECT_LT(growth, 1e-2);
   }
+}
+
+
+TEST(LinearModes, DummyWallsReflectSoundWithoutLossOrGain) {
+  // The lowest acoustic mode across a channel between dummy walls, 20
+  // particles across, at low viscosity (nu = 1e-5 m^2/s): a standing wave
+  // with velocity nodes at the walls, k = pi / L. Exact: frequency c_eff k
+  // and amplitude decay nu k^2 / 2, where c_eff is the lattice's sound
+  // speed, measured on a wall-free periodic box of side 2 L at the same k.
+  // A wall that absorbs or feeds energy shows in the decay: the original
+  // dummy particles (wall velocity in the continuity equation, nothing handed
+  // back) damped it 1.33 times too fast, at a frequency 4.8 % low.
+  const int across = 20;
+  const double nu = 1e-5, c = 1.0;
+  Scene channel = poresph::testing::channel(2, across, WallModel::Dummy, KernelType::WendlandC2, 1.3, nu, 0.0);
+  channel.c = c;
+  channel.fixed_particles = true;
+  const double L = across * channel.dx, k = M_PI / L;
+  Scene periodic = channel;
+  periodic.solids.clear();
+  periodic.box[1] = 2 * L;
+  const std::complex<double> free = mode_near(eigenvalues(periodic), c * k);
+  const std::complex<double> walled = mode_near(eigenvalues(channel), free.imag());
+  const double decay = nu * k * k / 2;
+  std::printf("[modes] channel, 20 across: lattice sound speed %.4f c; between the walls frequency / periodic %.4f, "
+              "decay / (nu k^2 / 2) %.4f (periodic %.4f)\n",
+              free.imag() / (c * k), walled.imag() / free.imag(), -walled.real() / decay, -free.real() / decay);
+  EXPECT_NEAR(walled.imag() / free.imag(), 1.0, 0.01);
+  EXPECT_NEAR(-walled.real() / decay, 1.0, 0.05);
 }

@@ -124,7 +124,6 @@ TEST(LinearModes, DummyWallsDoNotFeedAcousticModesAtLowViscosity) {
   }
 }
 
-
 TEST(LinearModes, DummyWallsReflectSoundWithoutLossOrGain) {
   // The lowest acoustic mode across a channel between dummy walls, 20
   // particles across, at low viscosity (nu = 1e-5 m^2/s): a standing wave
@@ -146,9 +145,10 @@ TEST(LinearModes, DummyWallsReflectSoundWithoutLossOrGain) {
   const std::complex<double> free = mode_near(eigenvalues(periodic), c * k);
   const std::complex<double> walled = mode_near(eigenvalues(channel), free.imag());
   const double decay = nu * k * k / 2;
-  std::printf("[modes] channel, 20 across: lattice sound speed %.4f c; between the walls frequency / periodic %.4f, "
-              "decay / (nu k^2 / 2) %.4f (periodic %.4f)\n",
-              free.imag() / (c * k), walled.imag() / free.imag(), -walled.real() / decay, -free.real() / decay);
+  std::printf(
+      "[modes] channel, 20 across: lattice sound speed %.4f c; between the walls frequency / periodic %.4f, "
+      "decay / (nu k^2 / 2) %.4f (periodic %.4f)\n",
+      free.imag() / (c * k), walled.imag() / free.imag(), -walled.real() / decay, -free.real() / decay);
   EXPECT_NEAR(walled.imag() / free.imag(), 1.0, 0.01);
   EXPECT_NEAR(-walled.real() / decay, 1.0, 0.05);
 }

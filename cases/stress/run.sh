@@ -100,7 +100,8 @@ if [ $reduced = 0 ]; then
   # 10^5 steps in steady flow on fixed particles: the kinetic energy and the
   # density do not drift once steady (mass is carried by particles of fixed
   # mass). Bound: the acoustic ripple of the kinetic energy here, whose range
-  # is 9e-5 of its mean (measured over 1 s at 5 ms samples).
+  # was 9e-5 of its mean (measured over 1 s at 5 ms samples) before the dummy
+  # walls handed their compression back; the drift is now 7e-7.
   case_ long-steady-flow 0 "r['steps'] >= 100000 and drift('kinetic_energy_J') < 1e-4 and r['final']['max_density_deviation'] < 0.01" base-2d.toml --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0 --set output.sample_interval=0.005
   # The same with moving particles (the paper's method): it stays bounded, and
   # the drift that particle disorder causes is measured and printed, not hidden.

@@ -51,7 +51,7 @@ const std::vector<Key>& schema() {
       {"numerics.kernel", "string", "", "wendland_c2", "Smoothing kernel: wendland_c2, cubic_spline or quintic."},
       {"numerics.h_over_dx", "number", "", "1.3", "Smoothing length over particle spacing."},
       {"numerics.wall_model", "string", "", "dummy",
-       "dummy (Adami et al. 2012 extrapolated pressure, mirrored velocity) or paper (repulsive force + no-slip "
+       "dummy (Adami et al. 2012 extrapolated pressure, mirrored velocity, compression handed back to the fluid) or paper (repulsive force + no-slip "
        "shear)."},
       {"numerics.particles", "string", "", "moving",
        "moving (Lagrangian, the paper's), fixed (particles stay on the lattice: unsteady Stokes equations "

@@ -17,6 +17,9 @@ add_executable(poresph_tests
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)
 target_compile_options(poresph_tests PRIVATE -Wall -Wextra)
+# Eigen's eigenvalue solver unoptimised makes the linear-mode tests take
+# 10 minutes under the debug preset: optimise that file (sanitizers stay on).
+set_source_files_properties(test_modes.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")
 # Discovery runs the binary: at test time (PRE_TEST), so a CUDA build compiles on a machine without a GPU.
 gtest_discover_tests(poresph_tests TEST_PREFIX "${POREPH_BACKEND}." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 

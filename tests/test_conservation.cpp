@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <utility>
 
 #include "flows.hpp"
 #include "solver/solver_impl.hpp"
@@ -69,6 +71,62 @@ TEST(Conservation, RestStaysAtRest) {
     EXPECT_LT(solver.last_step().v_max, 1e-15) << "wall model " << int(wall);
     EXPECT_LT(solver.last_step().density_deviation, 1e-12);
   }
+}
+
+// The Eulerian convective terms alone (forces with convection minus forces
+// without) on a random velocity and density field: in the volume-weighted
+// inner product they produce no kinetic and no acoustic energy,
+// sum_i V_i u_i . a_i = 0 and sum_i V_i (rho_i - rho0) drho_i = 0, up to
+// round-off. The earlier form, sum_j V_j (u_i . grad W_ij) (u_i - u_j), gave
+// 4.5e-2 and -1.7e-2 of the scales here and ran away at Re ~ 100.
+TEST(Conservation, EulerianConvectionIsSkew) {
+  Scene s = periodic_fluid();
+  s.fixed_particles = true;
+  s.initial = "rest";
+  s.body_force = {0, 0, 0};
+  Scene with = s;
+  with.convection = true;
+  Solver<2, WendlandC2<2>> plain(s), eulerian(with);
+  const auto& p = plain.particles();
+  auto v = Kokkos::create_mirror(p.v);
+  auto rho = Kokkos::create_mirror(p.rho);
+  auto pressure = Kokkos::create_mirror(p.p);
+  const TaitEOS eos = plain.model().eos;
+  std::srand(7);
+  auto uniform = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
+  for (int i = 0; i < p.n; ++i) {
+    v(i, 0) = 0.1 * uniform();
+    v(i, 1) = 0.1 * uniform();
+    rho(i) = s.rho0 * (1.0 + 1e-3 * uniform());
+    pressure(i) = eos.pressure(rho(i));
+  }
+  auto forces = [&](Solver<2, WendlandC2<2>>& solver) {
+    const auto& q = solver.particles();
+    Kokkos::deep_copy(q.v, v);
+    Kokkos::deep_copy(q.rho, rho);
+    Kokkos::deep_copy(q.p, pressure);
+    Kokkos::parallel_for("test::derive_state", Kokkos::RangePolicy<ExecutionSpace>(0, q.n),
+                         DeriveState<2, MemorySpace>{q});
+    solver.evaluate_forces();
+    return std::make_pair(Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.a),
+                          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.drho));
+  };
+  const auto [a0, drho0] = forces(plain);
+  const auto [a1, drho1] = forces(eulerian);
+  double kinetic = 0, kinetic_scale = 0, acoustic = 0, acoustic_scale = 0;
+  for (int i = 0; i < p.n; ++i) {
+    const double volume = plain.model().mass / rho(i);
+    for (int d = 0; d < 2; ++d) {
+      kinetic += volume * v(i, d) * (a1(i, d) - a0(i, d));
+      kinetic_scale += volume * std::abs(v(i, d) * (a1(i, d) - a0(i, d)));
+    }
+    acoustic += volume * (rho(i) - s.rho0) * (drho1(i) - drho0(i));
+    acoustic_scale += volume * std::abs((rho(i) - s.rho0) * (drho1(i) - drho0(i)));
+  }
+  std::printf("[conservation] Eulerian convection: kinetic-energy production %.1e, acoustic %.1e of their scales\n",
+              kinetic / kinetic_scale, acoustic / acoustic_scale);
+  EXPECT_LT(std::abs(kinetic / kinetic_scale), 1e-12);
+  EXPECT_LT(std::abs(acoustic / acoustic_scale), 1e-12);
 }
 
 // A scene without solids carries no solid particles and launches no wall

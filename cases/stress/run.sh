@@ -91,10 +91,10 @@ case_ low-viscosity-6-per-diameter 0 "r['final']['max_density_deviation'] < 1e-3
 case_ touching-spheres 0 "r['final']['max_density_deviation'] < 0.05 and r['permeability']['k_darcy_m2'] > 0" base-3d.toml
 if [ $reduced = 0 ]; then
   # Re ~ 100: moving particles stay bounded (since the acoustic-damping
-  # limit); Eulerian (fixed with convection) is bounded with Re reported, or
-  # stopped at the density bound with a diagnosis.
+  # limit), and so does Eulerian (fixed with convection) since its convective
+  # terms are skew-symmetric (before, it stopped at t = 0.16 s).
   case_ high-reynolds 0 "r['permeability']['reynolds'] > 10 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
-  case_ high-reynolds-eulerian "0|3" "r['permeability']['reynolds'] > 10" base-2d.toml --set numerics.particles=eulerian --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
+  case_ high-reynolds-eulerian 0 "r['permeability']['reynolds'] > 10 and r['final']['max_density_deviation'] < 1e-2" base-2d.toml --set numerics.particles=eulerian --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
   # 10^5 steps at rest: no drift of mass, energy or mean density.
   case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
   # 10^5 steps in steady flow on fixed particles: the kinetic energy and the

@@ -37,10 +37,14 @@ struct KeepPair {
 
 // Continuity (eq 4) and momentum (eq 6) for every fluid particle, fused in one
 // pass over the neighbours. WithSolids = false compiles out every wall branch.
-// On fixed particles with model.convection, the Eulerian convective terms use
-// the gradient estimate grad f_i = sum_j V_j (f_j - f_i) grad_i W_ij:
-//   -(u_i.grad) u_i = sum_j V_j (u_i . grad_i W_ij) v_ij,
-//   -u_i.grad rho_i = -sum_j m_j (1 - rho_i / rho_j) (u_i . grad_i W_ij).
+// On fixed particles with model.convection, the Eulerian convective terms in
+// skew-symmetric form, with c_ij = V_j (u_i + u_j) / 2 . grad_i W_ij:
+//   -(u.grad) u_i = -sum_j c_ij u_j,   -(u.grad) rho_i = -sum_j c_ij (rho_j - rho0).
+// V_i c_ij = -V_j c_ji, so on equal volumes they neither make nor destroy
+// kinetic or acoustic energy (test Conservation.EulerianConvectionIsSkew); the
+// form -sum_j V_j (u_i . grad_i W_ij) (u_j - u_i) did, and at Re ~ 100 that
+// ran away (README "Eulerian option"). Both tend to -(u.grad) f as h -> 0
+// when div u = 0.
 template <int D, class Kernel, class Mem, class Neighbors, bool WithSolids>
 struct DensityMomentum {
   SphModel<D, Kernel> model;
@@ -64,9 +68,10 @@ struct DensityMomentum {
       const double inv_rhoj = p.inv_rho(j);
       const Vec<D> vij = vi - load<D>(p.v, j);
       if (model.convection) {
-        const double ui_grad = dot(vi, r) * f;
-        acc += (model.mass * inv_rhoj * ui_grad) * vij;
-        drho -= model.mass * (1.0 - inv_rhoj / inv_rhoi) * ui_grad;
+        const Vec<D> vj = load<D>(p.v, j);
+        const double c = 0.5 * model.mass * inv_rhoj * dot(vi + vj, r) * f;
+        acc -= c * vj;
+        drho -= c * (p.rho(j) - model.eos.rho0);
       }
       if (!WithSolids || p.type(j) == Fluid) {
         drho += model.mass * dot(vij, r) * f;

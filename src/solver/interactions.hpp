@@ -64,7 +64,8 @@ struct DensityMomentum {
       const Vec<D> r = model.box.separation(xi, load<D>(p.x, j));
       const double r2 = norm2(r);
       if (r2 >= model.support2) return;
-      const double f = model.kernel.grad_factor(compat::sqrt(r2));
+      const double rij = compat::sqrt(r2);
+      const double f = model.kernel.grad_factor(rij);
       const double inv_rhoj = p.inv_rho(j);
       const Vec<D> vij = vi - load<D>(p.v, j);
       if (model.convection) {
@@ -86,7 +87,7 @@ struct DensityMomentum {
         // momentum equation, the wall's own velocity in the continuity equation,
         // plus this particle's share of the dummy's compression (DummyWallState).
         drho += model.mass * dot(vi - load<D>(p.v_start, j), r) * f;
-        drho += model.kernel.value(compat::sqrt(r2)) * p.drho(j);
+        drho += model.kernel.value(rij) * p.drho(j);
         acc -= (model.mass * (pi_rho2 + p.p_over_rho2(j)) * f) * r;
         acc += model.viscosity.accel(model.mass, inv_rhoi, inv_rhoj, vij, r, r2, f);
       }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/solver.hpp"
+#include "solver/update_kernels.hpp"
 
 namespace poresph::testing {
 
@@ -45,6 +46,18 @@ inline Scene channel(int dim, int across, WallModel wall, KernelType kernel, dou
 }
 
 inline double channel_y0(const Scene& s) { return s.solids[0].hi; }
+
+// Puts host copies of velocity, density and pressure into a solver's
+// particles and derives the dependent fields, as a state for evaluate_forces.
+template <int D, class VecHost, class ScalarHost>
+void set_state(const Particles<D, MemorySpace>& p, const VecHost& v, const ScalarHost& rho,
+               const ScalarHost& pressure) {
+  Kokkos::deep_copy(p.v, v);
+  Kokkos::deep_copy(p.rho, rho);
+  Kokkos::deep_copy(p.p, pressure);
+  Kokkos::parallel_for("test::derive_state", Kokkos::RangePolicy<ExecutionSpace>(0, p.n),
+                       DeriveState<D, MemorySpace>{p});
+}
 
 // A 2D channel on moving particles with a small skin: frequent rebuilds.
 inline Scene rebuilding_channel_2d() {

@@ -102,11 +102,7 @@ TEST(Conservation, EulerianConvectionIsSkew) {
   }
   auto forces = [&](Solver<2, WendlandC2<2>>& solver) {
     const auto& q = solver.particles();
-    Kokkos::deep_copy(q.v, v);
-    Kokkos::deep_copy(q.rho, rho);
-    Kokkos::deep_copy(q.p, pressure);
-    Kokkos::parallel_for("test::derive_state", Kokkos::RangePolicy<ExecutionSpace>(0, q.n),
-                         DeriveState<2, MemorySpace>{q});
+    set_state(q, v, rho, pressure);
     solver.evaluate_forces();
     return std::make_pair(Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.a),
                           Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.drho));

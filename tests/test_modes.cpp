@@ -12,7 +12,6 @@
 
 #include "flows.hpp"
 #include "solver/solver_impl.hpp"
-#include "solver/update_kernels.hpp"
 
 using namespace poresph;
 
@@ -33,15 +32,8 @@ Eigen::VectorXcd eigenvalues(const Scene& s) {
   const TaitEOS eos = solver.model().eos;
   // Density in velocity units (rho c / rho0), so that the matrix is balanced.
   const double scale = s.c / s.rho0;
-  auto upload = [&] {
-    Kokkos::deep_copy(p.v, v);
-    Kokkos::deep_copy(p.rho, rho);
-    Kokkos::deep_copy(p.p, pressure);
-    Kokkos::parallel_for("test::derive_state", Kokkos::RangePolicy<ExecutionSpace>(0, p.n),
-                         DeriveState<2, MemorySpace>{p});
-  };
   auto rates = [&](Eigen::VectorXd& out) {
-    upload();
+    poresph::testing::set_state(p, v, rho, pressure);
     solver.evaluate_forces();
     auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.a);
     auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.drho);

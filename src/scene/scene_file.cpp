@@ -51,8 +51,8 @@ const std::vector<Key>& schema() {
       {"numerics.kernel", "string", "", "wendland_c2", "Smoothing kernel: wendland_c2, cubic_spline or quintic."},
       {"numerics.h_over_dx", "number", "", "1.3", "Smoothing length over particle spacing."},
       {"numerics.wall_model", "string", "", "dummy",
-       "dummy (Adami et al. 2012 extrapolated pressure, mirrored velocity, compression handed back to the fluid) or paper (repulsive force + no-slip "
-       "shear)."},
+       "dummy (Adami et al. 2012 extrapolated pressure, mirrored velocity, compression handed back to the fluid) or "
+       "paper (repulsive force + no-slip shear)."},
       {"numerics.particles", "string", "", "moving",
        "moving (Lagrangian, the paper's), fixed (particles stay on the lattice: unsteady Stokes equations "
        "without the convective term, for Re << 1; the accurate choice for permeability) or eulerian (fixed, "

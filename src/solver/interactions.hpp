@@ -67,9 +67,9 @@ struct DensityMomentum {
       const double rij = compat::sqrt(r2);
       const double f = model.kernel.grad_factor(rij);
       const double inv_rhoj = p.inv_rho(j);
-      const Vec<D> vij = vi - load<D>(p.v, j);
+      const Vec<D> vj = load<D>(p.v, j);
+      const Vec<D> vij = vi - vj;
       if (model.convection) {
-        const Vec<D> vj = load<D>(p.v, j);
         const double c = 0.5 * model.mass * inv_rhoj * dot(vi + vj, r) * f;
         acc -= c * vj;
         drho -= c * (p.rho(j) - model.eos.rho0);

@@ -59,6 +59,7 @@ add_bad_case(bad_choice "key 'numerics.kernel': expected one of cubic_spline, qu
 add_bad_case(not_multiple "key 'resolution.spacing': cell side .* is not a whole number of spacings"
              --set resolution.spacing=0.0003)
 add_bad_case(missing_end "key 'run.end_time': expected a positive value" --set run.end_time=0)
+add_bad_case(steady_moving "key 'run.solver': steady needs numerics.particles = \"fixed\"" --set run.solver=steady)
 add_bad_case(wrong_dimension "key 'scene.dimension': expected 2 or 3, got 4" --set scene.dimension=4)
 add_test(NAME ${POREPH_BACKEND}.cli.bad_fraction_above_packing
          COMMAND ${CLI_DIR}/expect.sh 2 "fraction.toml: key 'cell.solid_fraction': expected a value in \\(0, 0.785398\\]"
@@ -123,6 +124,24 @@ set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d PROPERTIES FIXTURES_S
 add_test(NAME ${POREPH_BACKEND}.cli.permeability_2d_error
          COMMAND /usr/bin/python3 -c "import json,sys; k=json.load(open(sys.argv[1]+'/result.json'))['permeability']; e=k['relative_error']; print('k error against Sangani & Acrivos: %+.2f %%' % (100*e)); sys.exit(abs(e) > 0.02)" ${RUNS}/permeability_2d)
 set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d_error PROPERTIES FIXTURES_REQUIRED permeability_2d)
+# The steady solver's answer is the marching's (run to a 1e-5 steady
+# tolerance) to better than the case's steady tolerance: the default 2D case
+# and the 3D simple cubic array at 0.393, 10 per diameter.
+add_test(NAME ${POREPH_BACKEND}.cli.steady_solver_2d
+         COMMAND /usr/bin/python3 ${CLI_DIR}/steady_vs_march.py ${POREPH_EXE} ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml
+                 ${RUNS}/steady_solver_2d)
+add_test(NAME ${POREPH_BACKEND}.cli.steady_solver_3d
+         COMMAND /usr/bin/python3 ${CLI_DIR}/steady_vs_march.py ${POREPH_EXE} ${PROJECT_SOURCE_DIR}/cases/sphere-3d-c0.393.toml
+                 ${RUNS}/steady_solver_3d --set resolution.per_diameter=10)
+# A steady solve that cannot converge in its iterations says so (exit 5, the
+# residual history) and reports no permeability.
+add_test(NAME ${POREPH_BACKEND}.cli.steady_not_converged
+         COMMAND ${CLI_DIR}/expect.sh 5 "not converged in run.max_iterations = 20 iterations: relative residual .* \\(19\\); estimated error"
+                 ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml --set run.solver=steady
+                 --set run.max_iterations=20 -o ${RUNS}/steady_not_converged --overwrite --quiet)
+add_test(NAME ${POREPH_BACKEND}.cli.steady_not_converged_result
+         COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'/result.json')); assert r['status']=='not converged' and not r['steady_solver']['converged'] and 'permeability' not in r, r['status']; print('no k reported; residual', r['steady_solver']['relative_residual'])" ${RUNS}/steady_not_converged)
+set_tests_properties(${POREPH_BACKEND}.cli.steady_not_converged_result PROPERTIES DEPENDS ${POREPH_BACKEND}.cli.steady_not_converged)
 # The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
 add_test(NAME ${POREPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${POREPH_EXE}

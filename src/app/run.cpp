@@ -14,6 +14,7 @@
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
 #include "solver/solver.hpp"
+#include "solver/steady_solver.hpp"
 
 namespace poresph {
 
@@ -130,6 +131,82 @@ Permeability permeability(const Scene& s, const FlowStats& f, int nfluid, int ns
   return k;
 }
 
+// max |rho / rho0 - 1| over the fluid of the solver's current state.
+template <int D, class SolverT>
+double max_density_deviation(const SolverT& solver) {
+  const auto p = solver.particles();
+  const double inv_rho0 = 1.0 / solver.scene().rho0;
+  double dev = 0.0;
+  Kokkos::parallel_reduce(
+      "poresph::density_deviation", Kokkos::RangePolicy<ExecutionSpace>(solver.space(), 0, p.n),
+      KOKKOS_LAMBDA(const int i, double& m) {
+        if (p.type(i) == Fluid) m = compat::max(m, compat::fabs(p.rho(i) * inv_rho0 - 1.0));
+      },
+      Kokkos::Max<double>(dev));
+  return dev;
+}
+
+// What the steady solver reached.
+struct SteadyReport {
+  bool converged = false;
+  SteadyIteration last;
+  double pseudo_dt = 0.0;           // [s]
+  double pseudo_sound_speed = 0.0;  // [m/s]
+  std::size_t bytes_per_particle = 0;
+  std::string diagnosis;  // why it stopped unconverged
+};
+
+// Iterates the steady solver to its tolerances (residual and the estimated
+// error of U_s), one time-series row per iteration; leaves the solution,
+// with its forces evaluated, in the solver's particles.
+template <int D, class Kernel>
+SteadyReport solve_steady(Solver<D, Kernel>& solver, const Scene& s, CsvWriter& series, const Vec<D>& along,
+                          bool progress, Clock::time_point wall_start) {
+  SteadySolver<D, Kernel> steady(solver, {s.anderson_depth, s.pseudo_steps, s.pseudo_sound_speed});
+  SteadyReport r;
+  r.pseudo_dt = steady.pseudo_step();
+  r.pseudo_sound_speed = steady.pseudo_sound_speed();
+  r.bytes_per_particle = steady.bytes_per_particle();
+  // Without run.steady_tolerance (0: off for the marching), 0.1 %.
+  const double tolerance = s.steady_tolerance > 0 ? s.steady_tolerance : 1e-3;
+  auto last_progress = Clock::now();
+  std::vector<double> history;
+  for (long k = 0; k < s.max_iterations; ++k) {
+    const SteadyIteration it = steady.iterate(along);
+    r.last = it;
+    history.push_back(it.relative_residual);
+    series.row({double(it.iteration), double(it.evaluations), it.relative_residual, it.momentum_residual,
+                it.continuity_residual, it.superficial, it.error_estimate});
+    if (!it.finite) {
+      r.diagnosis = "non-finite state at iteration " + std::to_string(k);
+      break;
+    }
+    // Half the tolerance: the estimate is a heuristic (docs/steady-solver.md).
+    if (it.relative_residual < s.residual_tolerance && it.error_estimate < 0.5 * tolerance * std::abs(it.superficial)) {
+      r.converged = true;
+      break;
+    }
+    if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
+      last_progress = Clock::now();
+      const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
+      std::fprintf(stderr, "\riteration %ld (%ld force evaluations) residual %.3e U_s=%.6e m/s error %.1e m/s %.0f s  ",
+                   it.iteration, it.evaluations, it.relative_residual, it.superficial, it.error_estimate, wall);
+    }
+  }
+  if (!r.converged && r.diagnosis.empty()) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "not converged in run.max_iterations = " << s.max_iterations << " iterations: relative residual";
+    const std::size_t n = history.size();
+    for (std::size_t i : {std::size_t(0), n / 4, n / 2, 3 * n / 4, n - 1})
+      if (i < n) msg << " " << history[i] << " (" << i << ")";
+    msg << "; estimated error of U_s " << r.last.error_estimate << " m/s";
+    r.diagnosis = msg.str();
+  }
+  steady.finish();
+  return r;
+}
+
 template <int D, class Kernel>
 RunResult run(const Scene& s, const RunOptions& opt) {
   OutputDir out(opt.output, opt.overwrite);
@@ -155,6 +232,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   const double plane_centre = planes ? grain->centre[axis] : 0.0;
   const double plane_below = planes ? plane_centre + downstream * (0.5 * grain->diameter + s.dx) : 0.0;
 
+  const bool steady_solver = s.solver == SolverKind::Steady;
   std::vector<std::string> columns = {"time_s", "dt_s", "kinetic_energy_J", "max_density_deviation"};
   const char* axes = "xyz";
   for (int d = 0; d < D; ++d) columns.push_back(std::string("mean_u") + axes[d] + "_m_per_s");
@@ -164,6 +242,14 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     columns.push_back(std::string("plane_below_u") + axes[axis] + "_m_per_s");
   }
   columns.push_back("dt_limiter");
+  if (steady_solver)
+    columns = {"iteration",
+               "force_evaluations",
+               "relative_residual",
+               "momentum_residual",
+               "continuity_residual",
+               "superficial_velocity_m_per_s",
+               "error_estimate_m_per_s"};
   CsvWriter series(out, "timeseries.csv", columns);
   SnapshotSeries snapshots(out);
   const double sample_dt = s.sample_interval > 0 ? s.sample_interval : s.t_end / 200;
@@ -200,8 +286,19 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   result.status = "completed";
   std::string diagnosis;
   const auto loop_start = Clock::now();
+  SteadyReport report;
   try {
-    while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps)) {
+    if (steady_solver) {
+      Vec<D> dir;
+      for (int d = 0; d < D; ++d) dir[d] = g > 0 ? s.body_force[d] / g : 0.0;
+      report = solve_steady(solver, s, series, dir, progress, wall_start);
+      stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
+      result.status = report.converged ? "steady" : "not converged";
+      if (!report.converged) result.exit_code = 5, diagnosis = report.diagnosis;
+      if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
+    }
+    while (!steady_solver && solver.time() < s.t_end * (1 - 1e-12) &&
+           (s.max_steps == 0 || solver.steps() < s.max_steps)) {
       if (solver.time() >= next_sample * (1 - 1e-12)) {
         sample();
         next_sample += sample_dt;
@@ -229,8 +326,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
                      double(solver.particles().n) * solver.steps() / wall, wall * (1 - frac) / std::max(frac, 1e-9));
       }
     }
-    if (result.status != "steady") sample();
-    if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
+    if (!steady_solver && result.status != "steady") sample();
+    if (!steady_solver && s.snapshot_interval > 0) snapshots.write(snapshot(solver));
   } catch (const InstabilityError& e) {
     result.status = "unstable";
     diagnosis = e.what();
@@ -258,7 +355,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   double k_interstitial = 0.0;
   if (g > 0 && result.exit_code == 0) {
     result.body_force = g;
-    result.superficial = fitted                   ? steady.fit().u_inf
+    result.superficial = steady_solver            ? along(stats.superficial)
+                         : fitted                 ? steady.fit().u_inf
                          : s.steady_tolerance > 0 ? steady.window_mean()
                                                   : along(stats.superficial);
     result.interstitial = along(stats.mean);
@@ -287,9 +385,9 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << "\", \"h_over_dx\": " << s.h_ratio << ", \"wall_model\": \"" << to_string(s.wall) << "\", \"viscosity\": \""
     << to_string(s.viscosity) << "\",\n    \"cfl\": " << s.cfl << ", \"viscous_number\": " << solver.viscous_number()
     << ", \"force_number\": " << s.force_number << ", \"density_bound\": " << s.density_bound
-    << ", \"end_time_s\": " << s.t_end << ", \"steady_tolerance\": " << s.steady_tolerance
-    << ", \"steady_window_s\": " << window << ", \"steady_method\": " << json_string(s.steady_method)
-    << ",\n    \"particles\": \""
+    << ", \"solver\": " << json_string(steady_solver ? "steady" : "march") << ", \"end_time_s\": " << s.t_end
+    << ", \"steady_tolerance\": " << s.steady_tolerance << ", \"steady_window_s\": " << window
+    << ", \"steady_method\": " << json_string(s.steady_method) << ",\n    \"particles\": \""
     << (!s.fixed_particles ? "moving"
         : s.convection     ? "eulerian"
                            : "fixed")
@@ -326,6 +424,16 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << ", \"mean_velocity_m_per_s\": [" << json_number(stats.mean[0]) << ", " << json_number(stats.mean[1]) << ", "
     << json_number(stats.mean[2]) << "], \"superficial_velocity_m_per_s\": [" << json_number(stats.superficial[0])
     << ", " << json_number(stats.superficial[1]) << ", " << json_number(stats.superficial[2]) << "]}";
+  if (steady_solver)
+    j << ",\n  \"steady_solver\": {\"converged\": " << (report.converged ? "true" : "false")
+      << ", \"iterations\": " << report.last.iteration << ", \"force_evaluations\": " << report.last.evaluations
+      << ", \"relative_residual\": " << json_number(report.last.relative_residual)
+      << ", \"superficial_velocity_m_per_s\": " << json_number(report.last.superficial)
+      << ", \"error_estimate_m_per_s\": " << json_number(report.last.error_estimate)
+      << ", \"residual_tolerance\": " << s.residual_tolerance << ", \"pseudo_dt_s\": " << report.pseudo_dt
+      << ", \"pseudo_sound_speed_m_per_s\": " << report.pseudo_sound_speed << ", \"pseudo_steps\": " << s.pseudo_steps
+      << ", \"anderson_depth\": " << s.anderson_depth
+      << ", \"krylov_bytes_per_particle\": " << report.bytes_per_particle << "}";
   if (steady.fit().valid)
     j << ",\n  \"steady_fit\": {\"u_inf_m_per_s\": " << steady.fit().u_inf
       << ", \"sigma_m_per_s\": " << steady.fit().sigma << ", \"tau_s\": " << steady.fit().tau << "}";
@@ -348,11 +456,20 @@ RunResult run(const Scene& s, const RunOptions& opt) {
 
   if (opt.summary) {
     std::printf("poresph %s: %s on %s\n", s.name.c_str(), result.status.c_str(), backend_description().c_str());
-    std::printf("  particles: %d fluid, %d solid; %ld steps to t = %.4g s in %.2f s wall (%.3g particle-steps/s)\n",
-                solver.fluid_count(), solver.solid_count(), result.steps, result.simulated_time, result.wall_time,
-                throughput);
+    if (steady_solver) {
+      std::printf(
+          "  particles: %d fluid, %d solid; steady solver: %ld iterations, %ld force evaluations in %.2f s wall\n",
+          solver.fluid_count(), solver.solid_count(), report.last.iteration, report.last.evaluations, result.wall_time);
+      std::printf("  relative residual %.2e (tolerance %.1e), estimated error of U_s %.2e m/s (%.2e of U_s)\n",
+                  report.last.relative_residual, s.residual_tolerance, report.last.error_estimate,
+                  report.last.error_estimate / std::abs(report.last.superficial));
+    } else {
+      std::printf("  particles: %d fluid, %d solid; %ld steps to t = %.4g s in %.2f s wall (%.3g particle-steps/s)\n",
+                  solver.fluid_count(), solver.solid_count(), result.steps, result.simulated_time, result.wall_time,
+                  throughput);
+    }
     std::printf("  final: kinetic energy %.4g J, max density deviation %.2e\n", stats.kinetic_energy,
-                solver.last_step().density_deviation);
+                steady_solver ? max_density_deviation<D>(solver) : solver.last_step().density_deviation);
     if (k.available) {
       std::printf(
           "  permeability (Darcy, superficial velocity %.4g m/s): k = %.4g m^2 = %.4g darcy; interstitial variant "

@@ -11,5 +11,8 @@ enum class WallModel { Paper, Dummy };
 enum class Traversal { Team, Range };
 // Where the pair kernels find neighbours: a Verlet list, or the cell stencil.
 enum class NeighborSearch { Verlet, Cells };
+// How a run reaches its answer: marching in time, or (fixed particles) the
+// steady state solved directly.
+enum class SolverKind { March, Steady };
 
 }  // namespace poresph

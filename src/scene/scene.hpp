@@ -67,9 +67,18 @@ struct Scene {
   NeighborSearch neighbors = NeighborSearch::Verlet;
 
   // Run control
-  double t_end = 0.0;       // simulated time [s]
-  long max_steps = 0;       // 0: no step limit
-  int guard_interval = 20;  // steps between checks for fluid inside solids
+  SolverKind solver = SolverKind::March;
+  // Steady solver: stop when the rms unbalanced acceleration is below
+  // residual_tolerance |body force| and the estimated error of U_s below
+  // steady_tolerance |U_s|; Anderson depth m and marching steps per map.
+  double residual_tolerance = 1e-2;
+  long max_iterations = 5000;
+  int anderson_depth = 16;
+  int pseudo_steps = 1;
+  double pseudo_sound_speed = 0.0;  // c' [m/s]; 0: nu pi / (longest cell side)
+  double t_end = 0.0;               // simulated time [s]
+  long max_steps = 0;               // 0: no step limit
+  int guard_interval = 20;          // steps between checks for fluid inside solids
   // Stop at steady state of the superficial velocity along the forcing:
   // relative tolerance (0: run to t_end), window [s] (0: t_end / 20), method.
   double steady_tolerance = 0.0;

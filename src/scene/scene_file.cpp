@@ -77,7 +77,19 @@ const std::vector<Key>& schema() {
       {"numerics.traversal", "string", "", "team", "Pair-loop policy: team (a team per cell) or range."},
       {"numerics.neighbors", "string", "", "verlet",
        "Neighbour search of the pair loops: verlet (a list, rebuilt when a particle has moved skin/2) or cells."},
-      {"run.end_time", "number", "s", "required", "Simulated time to run."},
+      {"numerics.anderson_depth", "integer", "", "16", "Steady solver: Anderson history length m (1 to 32)."},
+      {"numerics.pseudo_steps", "integer", "", "1", "Steady solver: pseudo-time steps per fixed-point map."},
+      {"numerics.pseudo_sound_speed", "number", "m/s", "nu pi / longest cell side",
+       "Steady solver: sound speed c' of the pseudo-time iteration (changes no steady equation; below nu k_min / 2 "
+       "every pressure mode is overdamped)."},
+      {"run.solver", "string", "", "march",
+       "march (integrate in time to end_time or steady state) or steady (fixed particles only: solve for the steady "
+       "state directly, by Anderson-accelerated pseudo-time steps; docs/steady-solver.md)."},
+      {"run.residual_tolerance", "number", "", "1e-2",
+       "Steady solver: stop when the rms unbalanced acceleration of the fluid is below this fraction of the body "
+       "force (and the estimated error of U_s is below run.steady_tolerance)."},
+      {"run.max_iterations", "integer", "", "5000", "Steady solver: give up (not converged, exit 5) after this many."},
+      {"run.end_time", "number", "s", "required (march)", "Simulated time to run."},
       {"run.max_steps", "integer", "", "0 (none)", "Stop after this many steps."},
       {"run.steady_tolerance", "number", "", "0 (off)",
        "Stop when the superficial velocity along the forcing is steady to this relative tolerance."},
@@ -452,9 +464,31 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
         n, "numerics.neighbors",
         std::map<std::string, NeighborSearch>{{"verlet", NeighborSearch::Verlet}, {"cells", NeighborSearch::Cells}});
 
+  if (auto n = get("run", "solver"))
+    s.solver =
+        r.choice(n, "run.solver",
+                 std::map<std::string, SolverKind>{{"march", SolverKind::March}, {"steady", SolverKind::Steady}});
+  if (s.solver == SolverKind::Steady && !(s.fixed_particles && !s.convection))
+    r.error("run.solver",
+            "steady needs numerics.particles = \"fixed\" (the steady state of moving or Eulerian "
+            "particles is not a fixed point of the marching)");
   const auto* end = get("run", "end_time");
-  if (!end) r.error("run.end_time", "missing (expected the simulated time in s)");
-  s.t_end = positive(end, "run.end_time");
+  if (!end && s.solver == SolverKind::March) r.error("run.end_time", "missing (expected the simulated time in s)");
+  if (end) s.t_end = positive(end, "run.end_time");
+  if (auto n = get("run", "residual_tolerance")) s.residual_tolerance = positive(n, "run.residual_tolerance");
+  if (auto n = get("run", "max_iterations")) {
+    s.max_iterations = r.integer(n, "run.max_iterations");
+    if (s.max_iterations < 1) r.error("run.max_iterations", "expected at least 1");
+  }
+  if (auto n = get("numerics", "anderson_depth")) {
+    s.anderson_depth = static_cast<int>(r.integer(n, "numerics.anderson_depth"));
+    if (s.anderson_depth < 1 || s.anderson_depth > 32) r.error("numerics.anderson_depth", "expected 1 to 32");
+  }
+  if (auto n = get("numerics", "pseudo_sound_speed")) s.pseudo_sound_speed = positive(n, "numerics.pseudo_sound_speed");
+  if (auto n = get("numerics", "pseudo_steps")) {
+    s.pseudo_steps = static_cast<int>(r.integer(n, "numerics.pseudo_steps"));
+    if (s.pseudo_steps < 1) r.error("numerics.pseudo_steps", "expected at least 1");
+  }
   if (auto n = get("run", "max_steps")) s.max_steps = r.integer(n, "run.max_steps");
   if (auto n = get("run", "guard_interval")) s.guard_interval = static_cast<int>(r.integer(n, "run.guard_interval"));
   if (auto n = get("run", "steady_tolerance")) {

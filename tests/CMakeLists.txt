@@ -104,6 +104,16 @@ add_test(NAME ${POREPH_BACKEND}.cli.steady_stop
          COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.end_time=1.0
                  --set run.steady_tolerance=0.01 --set run.steady_window=0.02 -o ${RUNS}/steady --overwrite)
 set_tests_properties(${POREPH_BACKEND}.cli.steady_stop PROPERTIES PASS_REGULAR_EXPRESSION "smoke: steady on")
+# Without run.steady_window the steady test follows the transient, not the
+# end time: the smoke case on fixed particles with end_time 5 s stops well
+# before the 0.5 s that a window of end_time / 20 needed.
+add_test(NAME ${POREPH_BACKEND}.cli.steady_window_from_physics
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.particles=fixed
+                 --set run.end_time=5 --set run.steady_tolerance=0.002 -o ${RUNS}/steady_window --overwrite --quiet)
+set_tests_properties(${POREPH_BACKEND}.cli.steady_window_from_physics PROPERTIES FIXTURES_SETUP steady_window)
+add_test(NAME ${POREPH_BACKEND}.cli.steady_window_stop
+         COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'/result.json')); t=r['simulated_time_s']; print('stopped at t = %.3f s, window %.4f s' % (t, r['scene']['steady_window_s'])); sys.exit(not (r['status']=='steady' and t < 0.3))" ${RUNS}/steady_window)
+set_tests_properties(${POREPH_BACKEND}.cli.steady_window_stop PROPERTIES FIXTURES_REQUIRED steady_window)
 # A run driven unstable (all four dt factors far too large) stops with exit 3,
 # a one-line diagnosis and a final snapshot of the failing state.
 add_test(NAME ${POREPH_BACKEND}.cli.unstable_diagnosis

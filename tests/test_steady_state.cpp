@@ -42,3 +42,21 @@ TEST(SteadyState, FitStopsEarlierThanPlainAtEqualError) {
   EXPECT_LT(std::abs(est_fit / 0.1 - 1), 0.01);
   EXPECT_LT(std::abs(est_plain / 0.1 - 1), 0.01);
 }
+
+TEST(SteadyState, AdaptiveWindowFollowsTheTransient) {
+  // An initial window ten times shorter than tau = 0.05 s: the adaptive
+  // window grows to the fitted tau, and the run stops with a good estimate.
+  SteadyState s(2e-3, 0.005, true);
+  double t_stop = -1, estimate = 0;
+  for (int i = 0; i <= 5000 && t_stop < 0; ++i) {
+    const double t = 0.001 * i, u = 0.1 - 0.08 * std::exp(-t / 0.05);
+    s.add(t, u);
+    if (i % 5 == 0 && s.refit().valid && s.fit_converged()) t_stop = t, estimate = s.fit().u_inf;
+  }
+  std::printf("[steady state] adaptive window %.4f s (tau 0.05 s): stop at t = %.3f s, estimate error %+.3f %%\n",
+              s.window(), t_stop, 100 * (estimate / 0.1 - 1));
+  ASSERT_GT(t_stop, 0);
+  EXPECT_GT(s.window(), 0.04);
+  EXPECT_LT(s.window(), 0.06);
+  EXPECT_LT(std::abs(estimate / 0.1 - 1), 2e-3);
+}

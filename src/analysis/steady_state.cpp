@@ -1,6 +1,7 @@
 #include "analysis/steady_state.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace poresph {
@@ -64,6 +65,7 @@ const ExponentialFit& SteadyState::refit() {
   for (std::size_t i = 0; i < t_.size(); ++i)
     if (t_[i] > 0 && t_[i] >= t_.back() - 4 * window_) t.push_back(t_[i]), u.push_back(u_[i]);
   fit_ = fit_exponential(t, u);
+  if (adaptive_ && fit_.valid) window_ = std::max(window_, fit_.tau);
   const double scale = std::abs(fit_.u_inf);
   // Extrapolate only once a full time constant has been seen.
   fit_converged_ = fit_.valid && scale > 0 && fit_.sigma < tol_ * scale &&

@@ -20,7 +20,11 @@ struct ExponentialFit {
 
 class SteadyState {
  public:
-  SteadyState(double tolerance, double window) : tol_(tolerance), window_(window) {}
+  // adaptive: the window grows to the fitted time constant tau once a fit is
+  // valid, so it follows the transient rather than the run's end time.
+  SteadyState(double tolerance, double window, bool adaptive = false)
+      : tol_(tolerance), window_(window), adaptive_(adaptive) {}
+  double window() const { return window_; }
   void add(double t, double u);
   bool plain_converged() const;
   // Refits on the current samples; converged() then tells whether to stop.
@@ -33,6 +37,7 @@ class SteadyState {
  private:
   double mean_between(double t0, double t1) const;
   double tol_, window_;
+  bool adaptive_;
   std::vector<double> t_, u_;
   ExponentialFit fit_;
   double previous_u_inf_ = 0.0;

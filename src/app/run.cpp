@@ -252,10 +252,16 @@ RunResult run(const Scene& s, const RunOptions& opt) {
                "error_estimate_m_per_s"};
   CsvWriter series(out, "timeseries.csv", columns);
   SnapshotSeries snapshots(out);
-  const double sample_dt = s.sample_interval > 0 ? s.sample_interval : s.t_end / 200;
+  // The default steady window follows the physics, not the end time: it
+  // starts at the slowest viscous decay time of the cell, 1 / (nu k_min^2)
+  // with k_min = 2 pi / the longest side, and grows to the fitted time
+  // constant of the transient; the samples come at least five per window.
+  double longest = 0.0;
+  for (int d = 0; d < D; ++d) longest = std::max(longest, s.box[d]);
+  const double viscous_time = longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu);
+  SteadyState steady(s.steady_tolerance, s.steady_window > 0 ? s.steady_window : viscous_time, s.steady_window <= 0);
+  const double sample_dt = s.sample_interval > 0 ? s.sample_interval : std::min(s.t_end / 200, steady.window() / 5);
   double next_sample = 0.0, next_snapshot = s.snapshot_interval > 0 ? 0.0 : 1e300;
-  const double window = s.steady_window > 0 ? s.steady_window : s.t_end / 20;
-  SteadyState steady(s.steady_tolerance, window);
   FlowStats stats;
   auto along = [&](const std::array<double, 3>& v) {
     double u = 0.0;
@@ -386,7 +392,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << to_string(s.viscosity) << "\",\n    \"cfl\": " << s.cfl << ", \"viscous_number\": " << solver.viscous_number()
     << ", \"force_number\": " << s.force_number << ", \"density_bound\": " << s.density_bound
     << ", \"solver\": " << json_string(steady_solver ? "steady" : "march") << ", \"end_time_s\": " << s.t_end
-    << ", \"steady_tolerance\": " << s.steady_tolerance << ", \"steady_window_s\": " << window
+    << ", \"steady_tolerance\": " << s.steady_tolerance << ", \"steady_window_s\": " << steady.window()
     << ", \"steady_method\": " << json_string(s.steady_method) << ",\n    \"particles\": \""
     << (!s.fixed_particles ? "moving"
         : s.convection     ? "eulerian"

@@ -80,13 +80,14 @@ struct Scene {
   long max_steps = 0;               // 0: no step limit
   int guard_interval = 20;          // steps between checks for fluid inside solids
   // Stop at steady state of the superficial velocity along the forcing:
-  // relative tolerance (0: run to t_end), window [s] (0: t_end / 20), method.
+  // relative tolerance (0: run to t_end), window [s] (0: adaptive, from the
+  // cell's viscous time and the fitted time constant), method.
   double steady_tolerance = 0.0;
   double steady_window = 0.0;
   std::string steady_method = "fit";  // "fit" (exponential extrapolation) or "plain"
 
   // Output
-  double sample_interval = 0.0;    // time-series row every this many s; 0: 200 rows per run
+  double sample_interval = 0.0;    // time-series row every this many s; 0: 200 rows per run, 5 per window
   double snapshot_interval = 0.0;  // particle snapshot every this many s; 0: none
   bool plane_velocities = false;   // sample the paper's two plane averages
 };

@@ -93,12 +93,15 @@ const std::vector<Key>& schema() {
       {"run.max_steps", "integer", "", "0 (none)", "Stop after this many steps."},
       {"run.steady_tolerance", "number", "", "0 (off)",
        "Stop when the superficial velocity along the forcing is steady to this relative tolerance."},
-      {"run.steady_window", "number", "s", "end_time / 20", "Averaging window of the steady-state test."},
+      {"run.steady_window", "number", "s", "adaptive",
+       "Averaging window of the steady-state test; omitted: the cell's slowest viscous decay time L^2 / (4 pi^2 nu), "
+       "growing to the fitted time constant of the transient."},
       {"run.steady_method", "string", "", "fit",
        "fit (stop when the extrapolated u_inf of u = u_inf - A exp(-t/tau) has converged) or plain (two "
        "consecutive window means agree)."},
       {"run.guard_interval", "integer", "", "20", "Steps between checks for fluid particles inside solids."},
-      {"output.sample_interval", "number", "s", "end_time / 200", "Interval of the time-series rows."},
+      {"output.sample_interval", "number", "s", "end_time / 200, at most window / 5",
+       "Interval of the time-series rows."},
       {"output.snapshot_interval", "number", "s", "0 (none)", "Interval of HDF5 particle snapshots."},
       {"output.plane_velocities", "boolean", "", "false",
        "Sample the paper's plane averages (slabs one spacing thick through the first grain's centre and one spacing "

@@ -60,6 +60,8 @@ add_bad_case(not_multiple "key 'resolution.spacing': cell side .* is not a whole
              --set resolution.spacing=0.0003)
 add_bad_case(missing_end "key 'run.end_time': expected a positive value" --set run.end_time=0)
 add_bad_case(steady_moving "key 'run.solver': steady needs numerics.particles = \"fixed\"" --set run.solver=steady)
+add_bad_case(auto_sound_speed_moving "key 'fluid.sound_speed': auto needs numerics.particles" --set fluid.sound_speed=auto)
+add_bad_case(bad_sound_speed_word "key 'fluid.sound_speed': expected a number or \"auto\", got 'fast'" --set fluid.sound_speed=fast)
 add_bad_case(wrong_dimension "key 'scene.dimension': expected 2 or 3, got 4" --set scene.dimension=4)
 add_test(NAME ${POREPH_BACKEND}.cli.bad_fraction_above_packing
          COMMAND ${CLI_DIR}/expect.sh 2 "fraction.toml: key 'cell.solid_fraction': expected a value in \\(0, 0.785398\\]"
@@ -79,8 +81,18 @@ set_tests_properties(${POREPH_BACKEND}.cli.darcy_fit PROPERTIES
 add_test(NAME ${POREPH_BACKEND}.cli.convergence
          COMMAND ${POREPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --per-diameter 6,8
                  --set run.end_time=0.03 -o ${RUNS}/convergence --overwrite)
-set_tests_properties(${POREPH_BACKEND}.cli.convergence PROPERTIES PASS_REGULAR_EXPRESSION "\n +8 +784 +[0-9]+"
+set_tests_properties(${POREPH_BACKEND}.cli.convergence PROPERTIES PASS_REGULAR_EXPRESSION "\n +march +8 +784 +[0-9]+"
                      FIXTURES_SETUP convergence)
+# Both solvers in one study (fixed particles), plotted on one figure.
+add_test(NAME ${POREPH_BACKEND}.cli.convergence_solvers
+         COMMAND ${POREPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.particles=fixed
+                 --per-diameter 6,8 --solvers march,steady --set run.end_time=0.3 -o ${RUNS}/convergence_solvers --overwrite)
+set_tests_properties(${POREPH_BACKEND}.cli.convergence_solvers PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\n +march +8 +784 .*\n +steady +8 +784 " FIXTURES_SETUP convergence_solvers)
+add_test(NAME ${POREPH_BACKEND}.cli.plot_convergence_solvers
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py convergence ${RUNS}/convergence_solvers)
+set_tests_properties(${POREPH_BACKEND}.cli.plot_convergence_solvers PROPERTIES FIXTURES_REQUIRED convergence_solvers
+                     PASS_REGULAR_EXPRESSION "convergence.png")
 set_tests_properties(${POREPH_BACKEND}.cli.darcy_fit PROPERTIES FIXTURES_SETUP darcy)
 # The plotting script on the workflows' output (PNG files written).
 foreach(kind convergence darcy)
@@ -136,10 +148,10 @@ add_test(NAME ${POREPH_BACKEND}.cli.permeability_2d_error
 set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d_error PROPERTIES FIXTURES_REQUIRED permeability_2d)
 # The steady solver's answer is the marching's (run to a 1e-5 steady
 # tolerance) to better than the case's steady tolerance: the default 2D case
-# and the 3D simple cubic array at 0.393, 10 per diameter.
+# at 16 per diameter and the 3D simple cubic array at 0.393, 10 per diameter.
 add_test(NAME ${POREPH_BACKEND}.cli.steady_solver_2d
          COMMAND /usr/bin/python3 ${CLI_DIR}/steady_vs_march.py ${POREPH_EXE} ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml
-                 ${RUNS}/steady_solver_2d)
+                 ${RUNS}/steady_solver_2d --set resolution.spacing=0.00025)
 add_test(NAME ${POREPH_BACKEND}.cli.steady_solver_3d
          COMMAND /usr/bin/python3 ${CLI_DIR}/steady_vs_march.py ${POREPH_EXE} ${PROJECT_SOURCE_DIR}/cases/sphere-3d-c0.393.toml
                  ${RUNS}/steady_solver_3d --set resolution.per_diameter=10)
@@ -152,6 +164,18 @@ add_test(NAME ${POREPH_BACKEND}.cli.steady_not_converged
 add_test(NAME ${POREPH_BACKEND}.cli.steady_not_converged_result
          COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'/result.json')); assert r['status']=='not converged' and not r['steady_solver']['converged'] and 'permeability' not in r, r['status']; print('no k reported; residual', r['steady_solver']['relative_residual'])" ${RUNS}/steady_not_converged)
 set_tests_properties(${POREPH_BACKEND}.cli.steady_not_converged_result PROPERTIES DEPENDS ${POREPH_BACKEND}.cli.steady_not_converged)
+# Too low a sound speed (PySPH's lattice_cylinders, c = 5e-4 m/s): the steady
+# state passes the density bound and the diagnosis names the sound speed
+# Morris et al.'s criteria ask for; fluid.sound_speed = "auto" picks one.
+add_test(NAME ${POREPH_BACKEND}.cli.sound_speed_hint
+         COMMAND ${CLI_DIR}/expect.sh 3 "steady state with density deviation 0.05[0-9]* beyond the bound.*the sound speed c = 0.0005 m/s is too low.*fluid.sound_speed = 0.00122 m/s keeps delta near 0.01"
+                 ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/lattice-cylinders-pysph.toml --set numerics.particles=fixed
+                 --set run.solver=steady -o ${RUNS}/sound_speed_hint --overwrite --quiet)
+add_test(NAME ${POREPH_BACKEND}.cli.sound_speed_auto
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml --set fluid.sound_speed=auto
+                 --set resolution.spacing=0.00025 -o ${RUNS}/sound_speed_auto --overwrite --quiet)
+set_tests_properties(${POREPH_BACKEND}.cli.sound_speed_auto PROPERTIES
+                     PASS_REGULAR_EXPRESSION "sound speed auto: c = 11.71 m/s.*max density deviation [0-9.]+e-0[34]")
 # The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
 add_test(NAME ${POREPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${POREPH_EXE}

@@ -40,7 +40,9 @@ spheres=(L14mm:12:8 L12mm:12:8 L10mm:16:8 L8mm:16:8 c0.155:24:8 c0.393:30:20 c0.
 
 case $fig in
   fig2b)
+    # The marching (the default case solves the steady state): Fig. 2b is its study.
     if [ "$quick" = --quick ]; then n=8,12 extra=(--set run.end_time=0.02); else n=8,16,24,32 extra=(); fi
+    extra+=(--set run.solver=march)
     "$poresph" convergence cases/cylinder-2d-0.064.toml --per-diameter "$n" "${extra[@]}" -o "$out/study" --overwrite
     plot kinetic "$out/study" "$out/fig2b.png"
     plot convergence "$out/study" "$out/error-vs-time.png"
@@ -86,7 +88,8 @@ case $fig in
     for wall in dummy paper; do
       for c in "${fractions[@]}"; do
         for n in "${resolutions[@]}"; do
-          args=(--set cell.solid_fraction="$c" --set resolution.per_diameter="$n" --set numerics.wall_model="$wall")
+          args=(--set cell.solid_fraction="$c" --set resolution.per_diameter="$n" --set numerics.wall_model="$wall"
+                --set run.solver=march)
           "$poresph" check cases/cylinder-2d-0.064.toml "${args[@]}" >/dev/null 2>&1 || continue
           [ "$quick" = --quick ] && args+=(--set run.end_time=0.005)
           "$poresph" run cases/cylinder-2d-0.064.toml "${args[@]}" -o "$out/$wall-$c" --overwrite --quiet

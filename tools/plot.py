@@ -63,15 +63,20 @@ def darcy(run, out):
 
 def convergence(run, out):
     data = rows(f"{run}/convergence.csv")
-    wall = [float(r["wall_time_s"]) for r in data]
-    fig, ax = plt.subplots(figsize=(5, 4))
-    for key, label in (("relative_error", "nominal grain"), ("relative_error_discrete", "discretised grain")):
-        ax.loglog(wall, [max(abs(float(r[key])), 1e-5) for r in data], "o-", label=label)
-    for r, w in zip(data, wall):
-        ax.annotate(f"D/dx={r['per_diameter']}", (w, max(abs(float(r["relative_error"])), 1e-5)), fontsize=7)
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    solvers = sorted({r.get("solver", "march") for r in data})
+    for solver, colour in zip(solvers, ("C0", "C1")):
+        mine = [r for r in data if r.get("solver", "march") == solver]
+        wall = [float(r["wall_time_s"]) for r in mine]
+        for key, style, grain in (("relative_error", "o-", "nominal grain"),
+                                  ("relative_error_discrete", "s--", "discretised grain")):
+            ax.loglog(wall, [max(abs(float(r[key])), 1e-5) for r in mine], style, color=colour,
+                      label=f"{solver}, {grain}")
+        for r, w in zip(mine, wall):
+            ax.annotate(f"D/dx={r['per_diameter']}", (w, max(abs(float(r["relative_error"])), 1e-5)), fontsize=7)
     ax.set_xlabel("run time [s]")
     ax.set_ylabel("|relative error of k|")
-    ax.legend()
+    ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out, dpi=150)
 

@@ -34,6 +34,10 @@ int main(int argc, char* argv[]) {
   auto* conv = app.add_subcommand("convergence", "Resolution study: error against run time");
   conv->add_option("case", opt.scene_file, "Scene file (TOML) with one [[grain]]")->required();
   conv->add_option("--per-diameter", resolutions, "Particles per grain diameter")->delimiter(',');
+  std::vector<std::string> solver_names;
+  conv->add_option("--solvers", solver_names, "march and/or steady (default: the scene's run.solver)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"march", "steady"}));
   for (auto* sub : {perm, conv}) {
     sub->add_option("-o,--output", opt.output, "Output directory (default: runs/<scene name>-<command>)");
     sub->add_option("--set", overrides, "Override a scene key (repeatable)");
@@ -66,9 +70,13 @@ int main(int argc, char* argv[]) {
     try {
       if (*perm)
         status = poresph::darcy_fit(scene, forces, opt);
-      else if (*conv)
-        status = poresph::resolution_study(scene, resolutions, opt);
-      else
+      else if (*conv) {
+        std::vector<poresph::SolverKind> solvers;
+        for (const auto& name : solver_names)
+          solvers.push_back(name == "steady" ? poresph::SolverKind::Steady : poresph::SolverKind::March);
+        if (solvers.empty()) solvers.push_back(scene.solver);
+        status = poresph::resolution_study(scene, resolutions, solvers, opt);
+      } else
         status = poresph::run_scene(scene, opt).exit_code;
     } catch (...) {
       Kokkos::finalize();

@@ -146,6 +146,20 @@ double max_density_deviation(const SolverT& solver) {
   return dev;
 }
 
+// max |v| over the fluid of the solver's current state [m/s].
+template <int D, class SolverT>
+double max_speed(const SolverT& solver) {
+  const auto p = solver.particles();
+  double v2 = 0.0;
+  Kokkos::parallel_reduce(
+      "poresph::max_speed", Kokkos::RangePolicy<ExecutionSpace>(solver.space(), 0, p.n),
+      KOKKOS_LAMBDA(const int i, double& m) {
+        if (p.type(i) == Fluid) m = compat::max(m, norm2(load<D>(p.v, i)));
+      },
+      Kokkos::Max<double>(v2));
+  return std::sqrt(v2);
+}
+
 // What the steady solver reached.
 struct SteadyReport {
   bool converged = false;
@@ -301,6 +315,15 @@ RunResult run(const Scene& s, const RunOptions& opt) {
       stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
       result.status = report.converged ? "steady" : "not converged";
       if (!report.converged) result.exit_code = 5, diagnosis = report.diagnosis;
+      // A steady state past the density bound is no weakly compressible answer.
+      const double deviation = max_density_deviation<D>(solver);
+      if (report.converged && deviation > s.density_bound) {
+        result.status = "unstable";
+        result.exit_code = 3;
+        diagnosis = "steady state with density deviation " + std::to_string(deviation) +
+                    " beyond the bound density_bound = " + std::to_string(s.density_bound) +
+                    sound_speed_hint(s, max_speed<D>(solver), deviation);
+      }
       if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
     }
     while (!steady_solver && solver.time() < s.t_end * (1 - 1e-12) &&
@@ -347,6 +370,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   result.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   result.loop_time = std::chrono::duration<double>(Clock::now() - loop_start).count();
   result.steps = solver.steps();
+  result.force_evaluations = steady_solver ? report.last.evaluations : solver.steps();
   result.simulated_time = solver.time();
   result.particles = solver.particles().n;
   result.fluid = solver.fluid_count();
@@ -386,14 +410,15 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << ", \"dimension\": " << D << ",\n    \"cell_size_m\": [" << s.box[0] << ", " << s.box[1]
     << (D == 3 ? ", " + std::to_string(s.box[2]) : std::string()) << "], \"spacing_m\": " << s.dx
     << ",\n    \"density_kg_per_m3\": " << s.rho0 << ", \"viscosity_Pa_s\": " << s.mu
-    << ", \"sound_speed_m_per_s\": " << s.c << ",\n    \"body_force_m_per_s2\": [" << s.body_force[0] << ", "
-    << s.body_force[1] << ", " << s.body_force[2] << "],\n    \"kernel\": \"" << to_string(s.kernel)
-    << "\", \"h_over_dx\": " << s.h_ratio << ", \"wall_model\": \"" << to_string(s.wall) << "\", \"viscosity\": \""
-    << to_string(s.viscosity) << "\",\n    \"cfl\": " << s.cfl << ", \"viscous_number\": " << solver.viscous_number()
-    << ", \"force_number\": " << s.force_number << ", \"density_bound\": " << s.density_bound
-    << ", \"solver\": " << json_string(steady_solver ? "steady" : "march") << ", \"end_time_s\": " << s.t_end
-    << ", \"steady_tolerance\": " << s.steady_tolerance << ", \"steady_window_s\": " << steady.window()
-    << ", \"steady_method\": " << json_string(s.steady_method) << ",\n    \"particles\": \""
+    << ", \"sound_speed_m_per_s\": " << s.c << ", \"sound_speed_auto\": " << (s.sound_speed_auto ? "true" : "false")
+    << ",\n    \"body_force_m_per_s2\": [" << s.body_force[0] << ", " << s.body_force[1] << ", " << s.body_force[2]
+    << "],\n    \"kernel\": \"" << to_string(s.kernel) << "\", \"h_over_dx\": " << s.h_ratio << ", \"wall_model\": \""
+    << to_string(s.wall) << "\", \"viscosity\": \"" << to_string(s.viscosity) << "\",\n    \"cfl\": " << s.cfl
+    << ", \"viscous_number\": " << solver.viscous_number() << ", \"force_number\": " << s.force_number
+    << ", \"density_bound\": " << s.density_bound << ", \"solver\": " << json_string(steady_solver ? "steady" : "march")
+    << ", \"end_time_s\": " << s.t_end << ", \"steady_tolerance\": " << s.steady_tolerance
+    << ", \"steady_window_s\": " << steady.window() << ", \"steady_method\": " << json_string(s.steady_method)
+    << ",\n    \"particles\": \""
     << (!s.fixed_particles ? "moving"
         : s.convection     ? "eulerian"
                            : "fixed")
@@ -474,6 +499,9 @@ RunResult run(const Scene& s, const RunOptions& opt) {
                   solver.fluid_count(), solver.solid_count(), result.steps, result.simulated_time, result.wall_time,
                   throughput);
     }
+    if (s.sound_speed_auto)
+      std::printf("  sound speed auto: c = %.4g m/s (Morris et al. 1997 for density variations near %.0e)\n", s.c,
+                  auto_density_variation);
     std::printf("  final: kinetic energy %.4g J, max density deviation %.2e\n", stats.kinetic_energy,
                 steady_solver ? max_density_deviation<D>(solver) : solver.last_step().density_deviation);
     if (k.available) {

@@ -15,9 +15,10 @@ struct RunOptions {
 
 // What a finished run measured (along the body force where one is set).
 struct RunResult {
-  int exit_code = 0;   // 0 completed, 3 stopped unstable
-  std::string status;  // completed, steady, unstable
+  int exit_code = 0;   // 0 completed, 3 stopped unstable, 5 steady solver not converged
+  std::string status;  // completed, steady, unstable, not converged
   long steps = 0;
+  long force_evaluations = 0;   // one per marching step; the steady solver's count
   double simulated_time = 0.0;  // [s]
   double wall_time = 0.0;       // [s], set-up included
   double loop_time = 0.0;       // [s], the time-stepping loop alone

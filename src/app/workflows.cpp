@@ -81,38 +81,46 @@ int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOpt
   return 0;
 }
 
-int resolution_study(const Scene& base, const std::vector<int>& per_diameter, const RunOptions& opt) {
+int resolution_study(const Scene& base, const std::vector<int>& per_diameter, const std::vector<SolverKind>& solvers,
+                     const RunOptions& opt) {
   const SolidSpec* grain = nullptr;
   for (const auto& s : base.solids)
     if (s.kind == SolidSpec::Sphere && !grain) grain = &s;
   if (!grain) throw SceneError(opt.scene_file + ": key 'grain': the resolution study needs a [[grain]]");
   OutputDir out(opt.output, opt.overwrite);
+  for (SolverKind kind : solvers)
+    if (kind == SolverKind::Steady && !(base.fixed_particles && !base.convection))
+      throw SceneError(opt.scene_file + ": key 'run.solver': steady needs numerics.particles = \"fixed\"");
   CsvWriter csv(out, "convergence.csv",
-                {"per_diameter", "spacing_m", "particles", "steps", "wall_time_s", "k_m2", "reference_m2",
-                 "relative_error", "reference_discrete_m2", "relative_error_discrete", "kinetic_energy_J"});
-  std::printf("\nResolution study of %s:\n  %6s %10s %10s %9s %12s %12s %9s %14s\n", base.name.c_str(), "D/dx",
-              "particles", "steps", "wall [s]", "k [m^2]", "reference", "error", "vs discretised");
-  for (int n : per_diameter) {
-    Scene s = with_steady_stop(base);
-    s.dx = grain->diameter / n;
-    for (int d = 0; d < s.dim; ++d) s.box[d] = std::round(s.box[d] / s.dx) * s.dx;
-    for (auto& sp : s.solids)
-      if (sp.kind == SolidSpec::Sphere)
-        for (int d = 0; d < s.dim; ++d) sp.centre[d] *= s.box[d] / base.box[d];
-    validate_scene(s, opt.scene_file + " at per_diameter " + std::to_string(n));
-    const RunResult r = run_scene(s, sub_run(opt, "D_over_dx_" + std::to_string(n)));
-    if (r.exit_code != 0) return r.exit_code;
-    const double err = r.reference > 0 ? r.k / r.reference - 1 : 0.0;
-    const double err_d = r.reference_discrete > 0 ? r.k / r.reference_discrete - 1 : 0.0;
-    // No discretised reference past touching spheres (the grain's particles
-    // can exceed the packing's fraction): printed as n/a, not as zero.
-    char vs_discrete[32] = "n/a";
-    if (r.reference_discrete > 0) std::snprintf(vs_discrete, sizeof vs_discrete, "%+.2f%%", 100 * err_d);
-    std::printf("  %6d %10d %10ld %9.1f %12.5g %12.5g %+8.2f%% %14s\n", n, r.particles, r.steps, r.wall_time, r.k,
-                r.reference, 100 * err, vs_discrete);
-    csv.row({double(n), s.dx, double(r.particles), double(r.steps), r.wall_time, r.k, r.reference, err,
-             r.reference_discrete, err_d, r.kinetic_energy});
-  }
+                {"per_diameter", "spacing_m", "particles", "force_evaluations", "wall_time_s", "k_m2", "reference_m2",
+                 "relative_error", "reference_discrete_m2", "relative_error_discrete", "kinetic_energy_J", "solver"});
+  std::printf("\nResolution study of %s:\n  %6s %6s %10s %11s %9s %12s %12s %9s %14s\n", base.name.c_str(), "solver",
+              "D/dx", "particles", "evaluations", "wall [s]", "k [m^2]", "reference", "error", "vs discretised");
+  for (SolverKind kind : solvers)
+    for (int n : per_diameter) {
+      Scene s = with_steady_stop(base);
+      s.solver = kind;
+      const char* solver = kind == SolverKind::Steady ? "steady" : "march";
+      s.dx = grain->diameter / n;
+      for (int d = 0; d < s.dim; ++d) s.box[d] = std::round(s.box[d] / s.dx) * s.dx;
+      for (auto& sp : s.solids)
+        if (sp.kind == SolidSpec::Sphere)
+          for (int d = 0; d < s.dim; ++d) sp.centre[d] *= s.box[d] / base.box[d];
+      validate_scene(s, opt.scene_file + " at per_diameter " + std::to_string(n));
+      const RunResult r = run_scene(s, sub_run(opt, std::string(solver) + "_D_over_dx_" + std::to_string(n)));
+      if (r.exit_code != 0) return r.exit_code;
+      const double err = r.reference > 0 ? r.k / r.reference - 1 : 0.0;
+      const double err_d = r.reference_discrete > 0 ? r.k / r.reference_discrete - 1 : 0.0;
+      // No discretised reference past touching spheres (the grain's particles
+      // can exceed the packing's fraction): printed as n/a, not as zero.
+      char vs_discrete[32] = "n/a";
+      if (r.reference_discrete > 0) std::snprintf(vs_discrete, sizeof vs_discrete, "%+.2f%%", 100 * err_d);
+      std::printf("  %6s %6d %10d %11ld %9.1f %12.5g %12.5g %+8.2f%% %14s\n", solver, n, r.particles,
+                  r.force_evaluations, r.wall_time, r.k, r.reference, 100 * err, vs_discrete);
+      csv.row({double(n), s.dx, double(r.particles), double(r.force_evaluations), r.wall_time, r.k, r.reference, err,
+               r.reference_discrete, err_d, r.kinetic_energy},
+              solver);
+    }
   csv.close();
   return 0;
 }

@@ -12,8 +12,10 @@ namespace poresph {
 // fits U_s = s F through the origin and reports k = mu s / rho0. Returns the exit status.
 int darcy_fit(const Scene& scene, const std::vector<double>& forces, const RunOptions& options);
 
-// Runs `scene` at each resolution (particles per grain diameter) and tabulates
-// particles, steps, wall time, k and its error against the reference.
-int resolution_study(const Scene& scene, const std::vector<int>& per_diameter, const RunOptions& options);
+// Runs `scene` at each resolution (particles per grain diameter) with each
+// solver and tabulates particles, force evaluations (a marching step is one),
+// wall time, k and its error against the reference.
+int resolution_study(const Scene& scene, const std::vector<int>& per_diameter, const std::vector<SolverKind>& solvers,
+                     const RunOptions& options);
 
 }  // namespace poresph

@@ -30,6 +30,7 @@ struct Scene {
   double rho0 = 1000.0;                       // reference density [kg/m^3]
   double mu = 1.0;                            // dynamic viscosity [Pa s]
   double c = 10.0;                            // sound speed at rho0 [m/s]
+  bool sound_speed_auto = false;              // c chosen by auto_sound_speed (scene_file.hpp)
   std::array<double, 3> body_force{0, 0, 0};  // per unit mass [m/s^2]
   // Initial velocity field: "rest" or "taylor_green" (2D, amplitude U0 [m/s]).
   std::string initial = "rest";

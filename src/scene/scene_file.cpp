@@ -43,7 +43,9 @@ const std::vector<Key>& schema() {
        "Instead of spacing: particles per grain diameter (dx = diameter / value)."},
       {"fluid.density", "number", "kg/m^3", "1000", "Reference density rho0."},
       {"fluid.viscosity", "number", "Pa s", "1", "Dynamic viscosity mu."},
-      {"fluid.sound_speed", "number", "m/s", "10", "Artificial sound speed c at rho0 (Tait P0 = rho0 c^2 / 7)."},
+      {"fluid.sound_speed", "number or \"auto\"", "m/s", "10",
+       "Artificial sound speed c at rho0 (Tait P0 = rho0 c^2 / 7); auto (fixed particles): Morris et al.'s "
+       "c = sqrt(max(V^2, nu V / L, F L) / 1e-3), for density variations near 0.1 %."},
       {"fluid.max_velocity", "number", "m/s", "", "Instead of sound_speed: c = 10 * max_velocity (the paper's rule)."},
       {"fluid.initial", "string", "", "rest", "Initial fluid velocity: rest or taylor_green (2D vortex)."},
       {"fluid.initial_amplitude", "number", "m/s", "0", "Amplitude U0 of the taylor_green initial field."},
@@ -415,7 +417,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   const auto* c = get("fluid", "sound_speed");
   const auto* vmax = get("fluid", "max_velocity");
   if (c && vmax) r.error("fluid.max_velocity", "give either sound_speed or max_velocity, not both");
-  if (c) s.c = positive(c, "fluid.sound_speed");
+  const bool auto_c = c && c->is_string();
+  if (auto_c && r.string(c, "fluid.sound_speed") != "auto")
+    r.error("fluid.sound_speed", "expected a number or \"auto\", got '" + r.string(c, "fluid.sound_speed") + "'");
+  if (c && !auto_c) s.c = positive(c, "fluid.sound_speed");
   if (vmax) s.c = 10.0 * positive(vmax, "fluid.max_velocity");
   if (auto n = get("fluid", "initial"))
     s.initial = r.choice(n, "fluid.initial",
@@ -506,8 +511,28 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto n = get("output", "snapshot_interval")) s.snapshot_interval = positive(n, "output.snapshot_interval");
   if (auto n = get("output", "plane_velocities")) s.plane_velocities = r.boolean(n, "output.plane_velocities");
 
+  if (auto_c) {
+    if (!s.fixed_particles) r.error("fluid.sound_speed", "auto needs numerics.particles = \"fixed\" or \"eulerian\"");
+    s.c = auto_sound_speed(s);
+    s.sound_speed_auto = true;
+    if (!(s.c > 0))
+      r.error("fluid.sound_speed", "auto needs a body force or a moving wall to size the pressure differences");
+  }
   validate_scene(s, path);
   return s;
+}
+
+double auto_sound_speed(const Scene& s) {
+  // Morris, Fox & Zhu (1997): a relative density variation delta needs
+  // c^2 >= max(V^2, nu V / L, F L) / delta. In a forced Stokes flow F L
+  // dominates (V^2 / (F L) and nu V / (F L^2) are small when Re is), and V
+  // is known in advance only for moving walls.
+  double L = 0.0, F2 = 0.0, V = 0.0;
+  for (int d = 0; d < s.dim; ++d) L = std::max(L, s.box[d]), F2 += s.body_force[d] * s.body_force[d];
+  for (const auto& g : s.solids)
+    for (int d = 0; d < s.dim; ++d) V = std::max(V, std::abs(g.velocity[d]));
+  const double nu = s.mu / s.rho0;
+  return std::sqrt(std::max({V * V, nu * V / L, std::sqrt(F2) * L}) / auto_density_variation);
 }
 
 void validate_scene(const Scene& s, const std::string& origin) {

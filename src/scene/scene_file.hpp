@@ -25,6 +25,11 @@ std::string scene_key_reference();
 // naming `origin` (the file) and the offending key.
 void validate_scene(const Scene& scene, const std::string& origin);
 
+// fluid.sound_speed = "auto": the relative density variation it aims at, and
+// Morris et al.'s c for it from the scene's forcing, cell and wall speeds [m/s].
+constexpr double auto_density_variation = 1e-3;
+double auto_sound_speed(const Scene& scene);
+
 const char* to_string(KernelType k);
 const char* to_string(WallModel w);
 const char* to_string(ViscosityForm v);

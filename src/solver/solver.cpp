@@ -1,3 +1,7 @@
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include "solver/lattice_count.hpp"
 #include "solver/solver_impl.hpp"
 
@@ -19,6 +23,27 @@ const char* to_string(DtLimiter l) {
       return "neighbour skin";
   }
   return "?";
+}
+
+// Morris, Fox & Zhu (1997), J. Comput. Phys. 136, 214, section 4: a relative
+// density variation delta needs c^2 >= max(V^2, nu V / L, F L) / delta for
+// the velocity V, length L and body force F of the flow; here V is the
+// fastest fluid particle, L the longest cell side, F = |body force|. The
+// hint asks for delta = density_bound / 5, and at least the c that scales the
+// measured deviation down to it (deviation ~ 1 / c^2).
+std::string sound_speed_hint(const Scene& scene, double v_max, double density_deviation) {
+  const double delta = 0.2 * scene.density_bound;
+  double L = 0.0, F2 = 0.0;
+  for (int d = 0; d < scene.dim; ++d) L = std::max(L, scene.box[d]), F2 += scene.body_force[d] * scene.body_force[d];
+  const double nu = scene.mu / scene.rho0, F = std::sqrt(F2);
+  const double morris = std::sqrt(std::max({v_max * v_max, nu * v_max / L, F * L}) / delta);
+  const double scaled = scene.c * std::sqrt(density_deviation / delta);
+  std::ostringstream hint;
+  hint.precision(3);
+  hint << ": the sound speed c = " << scene.c << " m/s is too low for the pressure differences of this flow (Morris et "
+       << "al. 1997: c^2 >= max(V^2, nu V / L, F L) / delta with V = " << v_max << " m/s, L = " << L << " m, F = " << F
+       << " m/s^2); fluid.sound_speed = " << std::max(morris, scaled) << " m/s keeps delta near " << delta;
+  return hint.str();
 }
 
 int lattice_fluid_count(const Scene& scene) {

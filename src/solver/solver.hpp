@@ -32,6 +32,11 @@ struct InstabilityError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Why a flow whose density deviation passed numerics.density_bound needs a
+// larger sound speed, and which one (Morris, Fox & Zhu 1997), from its
+// fastest fluid speed [m/s] and its deviation.
+std::string sound_speed_hint(const Scene& scene, double v_max, double density_deviation);
+
 struct StepInfo {
   double dt = 0.0;
   DtLimiter limiter = DtLimiter::Acoustic;

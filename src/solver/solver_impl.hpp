@@ -294,7 +294,8 @@ void Solver<D, Kernel, ExecSpace>::fail(StepStatus status) const {
     what = "non-finite velocity, acceleration or density";
   } else if (status == DensityBound) {
     what = "density deviation " + std::to_string(host_state_().density_deviation) +
-           " exceeds the bound density_bound = " + std::to_string(scene_.density_bound);
+           " exceeds the bound density_bound = " + std::to_string(scene_.density_bound) +
+           sound_speed_hint(scene_, std::sqrt(host_state_().v2), host_state_().density_deviation);
   } else {
     auto inside = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), inside_);
     what = std::to_string(inside()) + " fluid particle(s) inside a solid";

@@ -24,7 +24,7 @@ def run(name, *settings):
     return json.load(open(f"{out}/{name}/result.json"))
 
 
-march = run("march", "--set", "run.steady_tolerance=1e-5", "--set", "output.sample_interval=0.001")
+march = run("march", "--set", "run.solver=march", "--set", "run.steady_tolerance=1e-5", "--set", "output.sample_interval=0.001")
 steady = run("steady", "--set", "run.solver=steady")
 tolerance = steady["scene"]["steady_tolerance"]
 solver = steady["steady_solver"]

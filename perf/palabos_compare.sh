@@ -18,7 +18,7 @@ if [ ! -d "$inc" ] || ! command -v mpicxx >/dev/null; then
 fi
 mkdir -p "$out"
 if [ ! -x "$out/sc_array" ] || [ perf/palabos/sc_array.cpp -nt "$out/sc_array" ]; then
-  mpicxx -O3 -DNDEBUG -std=c++17 -w -I"$inc" -I"$inc/src" -I"$inc/externalLibraries" perf/palabos/sc_array.cpp \
+  mpicxx -O3 -DNDEBUG -std=c++17 -w -I"$inc" -I/usr/include/eigen3 perf/palabos/sc_array.cpp \
     -o "$out/sc_array" -lplb
 fi
 echo "| code | solid fraction | per diameter | time to 2 % [s] | time to 1 % [s] | final error | wall [s] |"
@@ -30,12 +30,15 @@ for spec in "0.2 16 16" "0.2 32 24" "0.5236 32 32" "0.5236 64 32"; do
   "$exe" run cases/sphere-3d-c0.155.toml --set cell.solid_fraction="$fraction" --set resolution.per_diameter="$sph" \
     --set run.solver=steady -o "$out/sph-$fraction-$sph" --overwrite --quiet >/dev/null
   mpirun --allow-run-as-root --oversubscribe -np 2 "$out/sc_array" "$lbm" "$fraction" >"$out/lbm-$fraction-$lbm.txt"
-  python3 - "$out/sph-$fraction-$sph/result.json" "$out/lbm-$fraction-$lbm.txt" "$fraction" "$lbm" "$sph" <<'PY'
+  # The LBM's cell (N * (pi / 6c)^(1/3) nodes, rounded) is poresph's at N per diameter: its exact k.
+  lbm_exact=$("$exe" check cases/sphere-3d-c0.155.toml --set cell.solid_fraction="$fraction" \
+    --set resolution.per_diameter="$lbm" | sed -n 's/.*exact reference: k = \([0-9.e+-]*\) m^2.*/\1/p')
+  python3 - "$out/sph-$fraction-$sph/result.json" "$out/lbm-$fraction-$lbm.txt" "$fraction" "$lbm" "$sph" "$lbm_exact" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 k = r["permeability"]
 d = r["scene"]["solids"][0]["diameter_m"]
-exact = k["reference_m2"] / d**2
+exact = float(sys.argv[6]) / d**2
 def first_within(rows, tol):  # time after which |error| stays below tol
     t = None
     for time, err in rows:

@@ -9,8 +9,21 @@
 #include <cstdio>
 #include <cstdlib>
 
+// palabos3D.hh without the multi-grid, off-lattice and particle templates,
+// which do not compile with g++ 12 (and this case needs none of them).
 #include "palabos3D.h"
-#include "palabos3D.hh"
+#include <parallelism/headers3D.hh>
+#include <latticeBoltzmann/headers3D.hh>
+#include <core/headers3D.hh>
+#include <basicDynamics/headers3D.hh>
+#include <boundaryCondition/headers3D.hh>
+#include <complexDynamics/headers3D.hh>
+#include <io/headers3D.hh>
+#include <atomicBlock/headers3D.hh>
+#include <multiBlock/headers3D.hh>
+#include <algorithm/headers3D.hh>
+#include <dataProcessors/headers3D.hh>
+#include <coProcessors/headers3D.hh>
 
 using namespace plb;
 using T = double;

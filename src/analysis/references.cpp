@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "scene/scene.hpp"
+
 namespace poresph {
 
 namespace {
@@ -105,6 +107,27 @@ Reference cylinder_array_permeability(double D, double c) {
   if (c > 0.75) return {area / gebart_drag(c), "Gebart (1992)"};
   return {area / cylinder_array_drag_sangani_acrivos(c),
           "Sangani & Acrivos (1982) Table 1, interpolated with Drummond & Tahir / Gebart"};
+}
+
+double nominal_solid_fraction(const Scene& s) {
+  double solid = 0.0, volume = 1.0;
+  for (int d = 0; d < s.dim; ++d) volume *= s.box[d];
+  for (const auto& g : s.solids)
+    if (g.kind == SolidSpec::Sphere)
+      solid += s.dim == 3 ? M_PI * std::pow(g.diameter, 3) / 6 : M_PI * g.diameter * g.diameter / 4;
+  return solid / volume;
+}
+
+Reference exact_reference(const Scene& s) {
+  if (s.solids.size() != 1 || s.solids[0].kind != SolidSpec::Sphere) return {0, ""};
+  for (int d = 1; d < s.dim; ++d)
+    if (std::abs(s.box[d] - s.box[0]) > 1e-9 * s.box[0]) return {0, ""};
+  const double c = nominal_solid_fraction(s), diameter = s.solids[0].diameter;
+  try {
+    return s.dim == 3 ? sphere_array_permeability(diameter, c) : cylinder_array_permeability(diameter, c);
+  } catch (const std::exception&) {
+    return {0, ""};
+  }
 }
 
 }  // namespace poresph

@@ -21,4 +21,11 @@ Reference sphere_array_permeability(double diameter, double c);
 double cylinder_array_drag_sangani_acrivos(double c);  // F / (mu U), Table 1 interpolated relative to the laws
 Reference cylinder_array_permeability(double diameter, double c);
 
+struct Scene;
+// The solid fraction of a scene's nominal grains (their volume over the cell's).
+double nominal_solid_fraction(const Scene& scene);
+// The exact k of a scene that is one grain in a square or cubic cell; k = 0
+// (and no source) for any other scene or a fraction beyond the tables.
+Reference exact_reference(const Scene& scene);
+
 }  // namespace poresph

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "analysis/references.hpp"
 #include "app/run.hpp"
 #include "app/workflows.hpp"
 #include "core/config.hpp"
@@ -62,6 +63,9 @@ int main(int argc, char* argv[]) {
     const poresph::Scene scene = poresph::load_scene(file, overrides);
     if (*check) {
       std::printf("%s: valid (%dD, spacing %g m)\n", file.c_str(), scene.dim, scene.dx);
+      if (const auto ref = poresph::exact_reference(scene); ref.k > 0)
+        std::printf("  exact reference: k = %.6g m^2 at solid fraction %.6g (%s)\n", ref.k,
+                    poresph::nominal_solid_fraction(scene), ref.source.c_str());
       return 0;
     }
     if (opt.output.empty()) opt.output = "runs/" + scene.name + (*perm ? "-permeability" : *conv ? "-convergence" : "");

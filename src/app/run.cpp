@@ -87,45 +87,31 @@ Permeability permeability(const Scene& s, const FlowStats& f, int nfluid, int ns
   for (int d = 0; d < D; ++d) g2 += s.body_force[d] * s.body_force[d];
   if (g2 == 0) return k;
   const double g = std::sqrt(g2);
-  double ui = 0, volume = 1, solid = 0;
+  double ui = 0, volume = 1;
   for (int d = 0; d < D; ++d) {
     ui += f.mean[d] * s.body_force[d] / g;
     volume *= s.box[d];
   }
-  int grains = 0;
   double diameter = 0;
   for (const auto& sp : s.solids) {
     if (sp.kind != SolidSpec::Sphere) return k;  // walls: not a grain array
-    ++grains;
     diameter = sp.diameter;
-    solid += D == 3 ? M_PI * std::pow(sp.diameter, 3) / 6 : M_PI * sp.diameter * sp.diameter / 4;
   }
   k.available = true;
-  k.porosity_nominal = 1 - solid / volume;
+  k.solid_fraction = nominal_solid_fraction(s);
+  k.porosity_nominal = 1 - k.solid_fraction;
   k.porosity_discrete = nfluid * std::pow(s.dx, D) / volume;
-  k.solid_fraction = solid / volume;
   k.reynolds = s.rho0 * std::abs(ui) * (diameter > 0 ? diameter : s.box[0]) / s.mu;
-  const bool cubic = [&] {
-    for (int d = 1; d < D; ++d)
-      if (std::abs(s.box[d] - s.box[0]) > 1e-9 * s.box[0]) return false;
-    return true;
-  }();
-  if (grains == 1 && cubic) {
+  k.reference = exact_reference(s);
+  if (k.reference.k > 0) {
+    // The same cell around a grain of the particles' volume.
+    k.discrete_solid_fraction = nsolid * std::pow(s.dx, D) / volume;
+    const double d_equivalent = diameter * std::pow(k.discrete_solid_fraction / k.solid_fraction, 1.0 / D);
     try {
-      auto exact = [&](double d, double c) {
-        return D == 3 ? sphere_array_permeability(d, c) : cylinder_array_permeability(d, c);
-      };
-      k.reference = exact(diameter, k.solid_fraction);
-      // The same cell around a grain of the particles' volume.
-      k.discrete_solid_fraction = nsolid * std::pow(s.dx, D) / volume;
-      const double d_equivalent = diameter * std::pow(k.discrete_solid_fraction / k.solid_fraction, 1.0 / D);
-      try {
-        k.reference_discrete = exact(d_equivalent, k.discrete_solid_fraction).k;
-      } catch (const std::exception&) {
-        k.reference_discrete = 0;  // the particles' grain lies beyond the tables (touching spheres)
-      }
+      k.reference_discrete = D == 3 ? sphere_array_permeability(d_equivalent, k.discrete_solid_fraction).k
+                                    : cylinder_array_permeability(d_equivalent, k.discrete_solid_fraction).k;
     } catch (const std::exception&) {
-      k.reference = {0, ""};
+      k.reference_discrete = 0;  // the particles' grain lies beyond the tables (touching spheres)
     }
   }
   return k;

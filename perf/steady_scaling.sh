@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Force evaluations of the steady solver against resolution (the marching's
-# steps grow as (L/h)^2): the default 2D case at 16/24/32/48 and the 3D simple
-# cubic array at 0.393 at 10/20/30/40 particles per diameter, default
-# tolerances. Run alone on the machine (timings).
+# steps grow as (L/h)^2): the default 2D case and the 3D simple cubic array at
+# 0.5236 at 16/24/32/48 particles per diameter, and at 0.393 at 10/20/30/40
+# (its cell holds whole spacings only there), default tolerances. Run alone
+# on the machine (timings).
 #   usage: perf/steady_scaling.sh [POREPH] [OUT]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,4 +22,5 @@ PY
 echo "| case | per diameter | particles | force evaluations | residual | wall [s] | k error |"
 echo "|---|---|---|---|---|---|---|"
 for n in 16 24 32 48; do row cases/cylinder-2d-0.064.toml "$n"; done
+for n in 16 24 32 48; do row cases/sphere-3d-c0.5236.toml "$n"; done
 for n in 10 20 30 40; do row cases/sphere-3d-c0.393.toml "$n"; done

@@ -2,7 +2,7 @@
 // The steady state of a fixed-particle run, solved directly (docs/steady-solver.md).
 //
 // The steady equations are R(x) = (a, drho)(x) = 0 for the marching's own SPH
-// operators, x = (v, q) the StateVector, q = c (rho/rho0 - 1). They are
+// operators, x = (v, q) the StateVector, q = (c^2/c') (rho/rho0 - 1). They are
 // solved by Anderson acceleration (Walker & Ni 2011, SIAM J. Numer. Anal. 49,
 // 1715) of the fixed-point map
 //
@@ -42,7 +42,6 @@ struct SteadyIteration {
   double momentum_residual = 0.0;    // rms |a| / |body force|
   double continuity_residual = 0.0;  // rms c' |drho| / rho0 / |body force| = rms c' |div v| / |body force|
   double superficial = 0.0;          // U_s of x_k along the forcing [m/s]
-  double change = 0.0;               // |U_s(x_k) - U_s(x_{k-1})| [m/s]
   double error_estimate = 0.0;       // estimated |U_s(x_k) - U_s(exact)| [m/s]
   bool finite = true;
 };
@@ -128,8 +127,6 @@ class SteadySolver {
     it.finite = std::isfinite(it.relative_residual);
     const FlowStats flow = measure_flow<D>(s_.space(), s_.particles(), s_.model().mass, s_.box().volume());
     for (int d = 0; d < D; ++d) it.superficial += flow.superficial[d] * along[d];
-    it.change = k_ > 0 ? std::abs(it.superficial - u_prev_) : inf();
-    u_prev_ = it.superficial;
     // The error estimate over a window of W = 2 m iterations: the change of
     // U_s across it, continued geometrically at the residual's rate across it,
     // rho = r_k / r_{k-W}, so |U_k - U_{k-W}| rho / (1 - rho), and at least
@@ -209,7 +206,7 @@ class SteadySolver {
 
   Solver<D, Kernel, ExecSpace>& s_;
   int m_, map_steps_;
-  double c_pseudo_ = 0.0, q_per_rho_ = 0.0, rate_scale_ = 0.0, tau_ = 0.0, g2_ = 0.0, u_prev_ = 0.0;
+  double c_pseudo_ = 0.0, q_per_rho_ = 0.0, rate_scale_ = 0.0, tau_ = 0.0, g2_ = 0.0;
   long k_ = 0, evaluations_ = 0;
   StateVector<memory_space> x_, f_, x_prev_, f_prev_;
   History dx_, df_;

@@ -89,7 +89,7 @@ const std::vector<Key>& schema() {
        "state directly, by Anderson-accelerated pseudo-time steps; docs/steady-solver.md)."},
       {"run.residual_tolerance", "number", "", "1e-2",
        "Steady solver: stop when the rms unbalanced acceleration of the fluid is below this fraction of the body "
-       "force (and the estimated error of U_s is below run.steady_tolerance)."},
+       "force (and the estimated error of U_s is below half of run.steady_tolerance, 0.1 % without one)."},
       {"run.max_iterations", "integer", "", "5000", "Steady solver: give up (not converged, exit 5) after this many."},
       {"run.end_time", "number", "s", "required (march)", "Simulated time to run."},
       {"run.max_steps", "integer", "", "0 (none)", "Stop after this many steps."},

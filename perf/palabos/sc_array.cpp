@@ -10,7 +10,9 @@
 #include <cstdlib>
 
 // palabos3D.hh without the multi-grid, off-lattice and particle templates,
-// which do not compile with g++ 12 (and this case needs none of them).
+// which do not compile with g++ 12 (and this case needs none of them), in
+// palabos3D.hh's order, which they depend on.
+// clang-format off
 #include "palabos3D.h"
 #include <parallelism/headers3D.hh>
 #include <latticeBoltzmann/headers3D.hh>
@@ -24,6 +26,7 @@
 #include <algorithm/headers3D.hh>
 #include <dataProcessors/headers3D.hh>
 #include <coProcessors/headers3D.hh>
+// clang-format on
 
 using namespace plb;
 using T = double;

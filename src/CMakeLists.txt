@@ -3,6 +3,9 @@ string(TOUPPER "${POREPH_BACKEND}" _backend)
 add_library(poresph_lib
   analysis/references.cpp
   analysis/steady_state.cpp
+  geometry/grains.cpp
+  geometry/image.cpp
+  geometry/pore_grid.cpp
   io/output.cpp
   scene/scene_file.cpp
   solver/solver.cpp
@@ -14,7 +17,7 @@ target_include_directories(poresph_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(poresph_lib PUBLIC POREPH_BACKEND_${_backend} POREPH_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
                                               POREPH_VERSION_MINOR=${PROJECT_VERSION_MINOR}
                                               POREPH_VERSION_PATCH=${PROJECT_VERSION_PATCH})
-target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus HDF5::HDF5)
+target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus HDF5::HDF5 TIFF::TIFF)
 target_compile_options(poresph_lib PRIVATE -Wall -Wextra)
 
 add_executable(poresph app/main.cpp app/run.cpp app/workflows.cpp)
@@ -25,5 +28,6 @@ target_compile_options(poresph PRIVATE -Wall -Wextra)
 # by the host compiler alone, which toml++ needs.
 if(_backend STREQUAL "CUDA")
   set_source_files_properties(scene/scene_file.cpp io/output.cpp analysis/references.cpp analysis/steady_state.cpp
+                              geometry/grains.cpp geometry/image.cpp geometry/pore_grid.cpp
                               PROPERTIES COMPILE_OPTIONS --host-only)
 endif()

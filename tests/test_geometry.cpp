@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <set>
 
-#include "solver/geometry.hpp"
+#include "geometry/pore_grid.hpp"
 
 using namespace poresph;
 
@@ -27,18 +27,21 @@ void grain_volume(int per_diameter, double fraction) {
   for (int d = 0; d < D; ++d) g.centre[d] = 0.5 * s.box[d];
   s.solids = {g};
   const double volume = (D == 3 ? M_PI / 6 : M_PI / 4) * std::pow(diameter, D) / std::pow(s.dx, D);
-  const Lattice<D> lat = build_lattice<D>(s);
-  std::printf("[grain %dD, D/dx = %d] volume %.1f spacings^%d, %d grain particles\n", D, per_diameter, volume, D,
-              lat.solid);
+  const Geometry geo = build_geometry(s, 2.6 * s.dx);
+  const long grain_points = geo.report.solid;
+  std::printf("[grain %dD, D/dx = %d] volume %.1f spacings^%d, %ld grain points\n", D, per_diameter, volume, D,
+              grain_points);
   // Within half a shell: shells near the surface hold up to 16 points in 2D
   // (two 8-point orbits at one distance, 5^2 + 5^2 = 7^2 + 1^2) and 96 in 3D.
-  EXPECT_LE(std::abs(lat.solid - volume), D == 2 ? 8 : 48);
+  EXPECT_LE(std::abs(grain_points - volume), D == 2 ? 8 : 48);
   // Mirror symmetry through the centre in every direction.
   std::set<std::array<long, D>> solid;
-  for (std::size_t i = 0; i < lat.x.size(); ++i)
-    if (lat.type[i] == Solid) {
+  for (long i = 0; i < geo.grid.size(); ++i)
+    if (geo.grid.point[i] != GridPoint::Fluid) {
       std::array<long, D> idx;
-      for (int d = 0; d < D; ++d) idx[d] = std::lround(2 * (lat.x[i][d] - g.centre[d]) / s.dx);
+      long rest = i;
+      for (int d = 0; d < D; ++d, rest /= geo.grid.n[d - 1])
+        idx[d] = std::lround(2 * ((rest % geo.grid.n[d] + 0.5) * s.dx - g.centre[d]) / s.dx);
       solid.insert(idx);
     }
   for (auto idx : solid)

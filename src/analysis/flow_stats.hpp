@@ -12,31 +12,34 @@ struct FlowStats {
   std::array<double, 3> mean{0, 0, 0};         // interstitial mean velocity over fluid particles [m/s]
   std::array<double, 3> superficial{0, 0, 0};  // Darcy velocity (1/V_cell) sum (m/rho) v [m/s]
   double fluid_volume = 0.0;                   // sum m / rho [m^3] (2D: m^2)
+  double mean_speed = 0.0;                     // mean |v| over fluid particles [m/s]
 };
 
 template <int D, class ExecSpace, class Mem>
 FlowStats measure_flow(const ExecSpace& space, const Particles<D, Mem>& p, double mass, double cell_volume) {
-  double ke = 0.0, vol = 0.0;
+  double ke = 0.0, vol = 0.0, speed = 0.0;
   double sum_v[3] = {0, 0, 0}, sum_q[3] = {0, 0, 0};
   int count = 0;
   Kokkos::parallel_reduce(
       "poresph::flow_stats", Kokkos::RangePolicy<ExecSpace>(space, 0, p.n),
       KOKKOS_LAMBDA(const int i, double& e, double& vf, double& v0, double& v1, double& v2, double& q0, double& q1,
-                    double& q2, int& nf) {
+                    double& q2, double& sp, int& nf) {
         if (p.type(i) != Fluid) return;
         const Vec<D> v = load<D>(p.v, i);
         const double volume = mass / p.rho(i);
         e += 0.5 * mass * norm2(v);
+        sp += compat::sqrt(norm2(v));
         vf += volume;
         v0 += v[0], q0 += volume * v[0];
         v1 += v[1], q1 += volume * v[1];
         if (D == 3) v2 += v[D - 1], q2 += volume * v[D - 1];
         ++nf;
       },
-      ke, vol, sum_v[0], sum_v[1], sum_v[2], sum_q[0], sum_q[1], sum_q[2], count);
+      ke, vol, sum_v[0], sum_v[1], sum_v[2], sum_q[0], sum_q[1], sum_q[2], speed, count);
   FlowStats s;
   s.kinetic_energy = ke;
   s.fluid_volume = vol;
+  s.mean_speed = count ? speed / count : 0.0;
   for (int d = 0; d < D; ++d) {
     s.mean[d] = count ? sum_v[d] / count : 0.0;
     s.superficial[d] = sum_q[d] / cell_volume;

@@ -6,6 +6,7 @@
 #include "app/run.hpp"
 #include "app/workflows.hpp"
 #include "core/config.hpp"
+#include "geometry/pore_grid.hpp"
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
 
@@ -63,6 +64,7 @@ int main(int argc, char* argv[]) {
     const poresph::Scene scene = poresph::load_scene(file, overrides);
     if (*check) {
       std::printf("%s: valid (%dD, spacing %g m)\n", file.c_str(), scene.dim, scene.dx);
+      poresph::checked_geometry(scene, true);
       if (const auto ref = poresph::exact_reference(scene); ref.k > 0)
         std::printf("  exact reference: k = %.6g m^2 at solid fraction %.6g (%s)\n", ref.k,
                     poresph::nominal_solid_fraction(scene), ref.source.c_str());

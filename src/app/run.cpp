@@ -11,6 +11,7 @@
 #include "analysis/references.hpp"
 #include "analysis/steady_state.hpp"
 #include "core/config.hpp"
+#include "geometry/pore_grid.hpp"
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
 #include "solver/solver.hpp"
@@ -146,6 +147,30 @@ double max_speed(const SolverT& solver) {
   return std::sqrt(v2);
 }
 
+}  // namespace
+
+Geometry checked_geometry(const Scene& s, bool print) {
+  Geometry geometry = build_geometry(s, kernel_support(s));
+  const GeometryReport& r = geometry.report;
+  if (print)
+    for (const auto& line : describe(r, s)) std::printf("%s%s\n", line.rfind("warning:", 0) == 0 ? "" : "  ", line.c_str());
+  if (!r.percolates)
+    throw SceneError(s.origin + ": key 'forcing.body_force': no fluid path connects the cell to its periodic image "
+                     "along " + std::string(1, "xyz"[r.axis]) + ": k = 0 along that axis, nothing to run");
+  const double need = memory_estimate(r, s), have = available_memory();
+  if (have > 0 && need > have) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << s.origin << ": key 'resolution.spacing': the run needs about " << need / 1e9 << " GB for "
+        << r.fluid + r.solid_particles << " particles, the machine has " << have / 1e9
+        << " GB available; coarsen the lattice";
+    throw SceneError(msg.str());
+  }
+  return geometry;
+}
+
+namespace {
+
 // What the steady solver reached.
 struct SteadyReport {
   bool converged = false;
@@ -209,9 +234,10 @@ SteadyReport solve_steady(Solver<D, Kernel>& solver, const Scene& s, CsvWriter& 
 
 template <int D, class Kernel>
 RunResult run(const Scene& s, const RunOptions& opt) {
-  OutputDir out(opt.output, opt.overwrite);
   const auto wall_start = Clock::now();
-  Solver<D, Kernel> solver(s);
+  const Geometry geometry = checked_geometry(s, opt.summary);
+  OutputDir out(opt.output, opt.overwrite);
+  Solver<D, Kernel> solver(s, geometry);
   const double cell_volume = solver.box().volume();
   const bool progress = !opt.quiet && isatty(STDERR_FILENO);
 
@@ -364,7 +390,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   const double throughput = double(result.particles) * result.steps / result.wall_time;
   // An unstable run measured nothing: no permeability is reported for it.
   Permeability k;
-  if (result.exit_code == 0) k = permeability<D>(s, stats, solver.fluid_count(), solver.solid_count());
+  if (result.exit_code == 0) k = permeability<D>(s, stats, solver.fluid_count(), geometry.report.solid);
   // The steady value: the fit's extrapolation, else the last window's mean.
   const bool fitted =
       s.steady_tolerance > 0 && s.steady_method == "fit" && steady.fit().valid && result.status == "steady";
@@ -384,7 +410,14 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     result.reference = k.reference.k;
     result.reference_discrete = k.reference_discrete;
     result.reference_source = k.reference.source;
+    for (int d = 0; d < D; ++d) result.superficial_vector[d] = stats.superficial[d];
+    result.tortuosity = along(stats.mean) != 0 ? stats.mean_speed / along(stats.mean) : 0.0;
   }
+  const GeometryReport& geo = geometry.report;
+  result.porosity = geo.porosity;
+  result.specific_surface = geo.specific_surface;
+  result.sauter_diameter = geo.sauter_diameter;
+  const double k_kozeny = kozeny_carman(geo.porosity, geo.specific_surface);
 
   std::ostringstream j;
   j.precision(10);
@@ -430,8 +463,16 @@ RunResult run(const Scene& s, const RunOptions& opt) {
         << ", \"velocity_m_per_s\": [" << sp.velocity[0] << ", " << sp.velocity[1] << ", " << sp.velocity[2] << "]";
     j << "}";
   }
-  j << "]\n  },\n"
+  j << "]";
+  if (s.image) j << ", \"image_points\": [" << s.image->n[0] << ", " << s.image->n[1] << ", " << s.image->n[2] << "]";
+  j << "\n  },\n"
     << "  \"particles\": {\"fluid\": " << solver.fluid_count() << ", \"solid\": " << solver.solid_count()
+    << ", \"solid_points_left_out\": " << geo.solid - geo.solid_particles << "},\n  \"geometry\": {\"lattice_points\": "
+    << geo.points << ", \"porosity\": " << geo.porosity << ", \"porosity_given\": " << json_number(geo.porosity_given >= 0 ? geo.porosity_given : NAN)
+    << ", \"sealed_points\": " << geo.sealed << ", \"narrowest_throat_spacings\": " << json_number(geo.throat)
+    << ", \"specific_surface_per_m\": " << geo.specific_surface << ", \"grains\": " << geo.grains
+    << ", \"mean_diameter_m\": " << geo.mean_diameter << ", \"sauter_diameter_m\": " << geo.sauter_diameter
+    << ", \"narrowest_gap_m\": " << json_number(geo.narrowest_gap) << ", \"build_time_s\": " << geo.seconds
     << "},\n  \"steps\": " << result.steps << ", \"simulated_time_s\": " << result.simulated_time
     << ", \"wall_time_s\": " << result.wall_time << ", \"loop_time_s\": " << result.loop_time
     << ", \"particle_steps_per_s\": " << throughput << ", \"neighbour_rebuilds\": " << solver.rebuilds()
@@ -458,7 +499,9 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     j << ",\n  \"permeability\": {\"k_darcy_m2\": " << result.k << ", \"k_interstitial_m2\": " << k_interstitial
       << ", \"superficial_velocity_m_per_s\": " << result.superficial << ", \"solid_fraction\": " << k.solid_fraction
       << ", \"porosity_nominal\": " << k.porosity_nominal << ", \"porosity_discrete\": " << k.porosity_discrete
-      << ", \"reynolds\": " << k.reynolds;
+      << ", \"reynolds\": " << k.reynolds << ", \"tortuosity\": " << result.tortuosity
+      << ", \"kozeny_carman_m2\": " << k_kozeny;
+    if (geo.sauter_diameter > 0) j << ", \"k_over_d2\": " << result.k / (geo.sauter_diameter * geo.sauter_diameter);
     if (k.reference.k > 0)
       j << ", \"reference_m2\": " << k.reference.k << ", \"reference_source\": " << json_string(k.reference.source)
         << ", \"relative_error\": " << result.k / k.reference.k - 1
@@ -495,6 +538,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
           "  permeability (Darcy, superficial velocity %.4g m/s): k = %.4g m^2 = %.4g darcy; interstitial variant "
           "%.4g m^2\n",
           result.superficial, result.k, result.k / 9.869233e-13, k_interstitial);
+      std::printf("  tortuosity <|u|>/<u.e_F> %.4g; Kozeny-Carman (k = porosity^3 / (5 S^2)) %.4g m^2, k / k_KC %.3g\n",
+                  result.tortuosity, k_kozeny, k_kozeny > 0 ? result.k / k_kozeny : 0.0);
       if (k.reference.k > 0)
         std::printf("  reference at solid fraction %.4f: %.4g m^2 (%s): error %+.2f %% at %.2f s run time\n",
                     k.solid_fraction, k.reference.k, k.reference.source.c_str(), 100 * (result.k / k.reference.k - 1),

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <string>
 
 #include "scene/scene.hpp"
@@ -25,6 +26,7 @@ struct RunResult {
   int particles = 0, fluid = 0;
   double body_force = 0.0;          // |F_b| [m/s^2]
   double superficial = 0.0;         // U_s along F_b [m/s] (steady estimate when stopped at steady state)
+  std::array<double, 3> superficial_vector{0, 0, 0};  // U_s at the end [m/s]
   double interstitial = 0.0;        // mean fluid velocity along F_b [m/s]
   double kinetic_energy = 0.0;      // of the fluid at the end [J]
   double reynolds = 0.0;            // rho |u| D / mu with the interstitial velocity and grain diameter
@@ -32,7 +34,18 @@ struct RunResult {
   double reference = 0.0;           // exact k at this solid fraction [m^2] (0: none)
   double reference_discrete = 0.0;  // exact k for a grain of the particles' volume [m^2] (0: none)
   std::string reference_source;
+  double porosity = 0.0;          // fluid points / lattice points
+  double specific_surface = 0.0;  // [1/m]
+  double sauter_diameter = 0.0;   // grains [m] (0: none)
+  double tortuosity = 0.0;        // <|u|> / <u . e_F> over the fluid
 };
+
+struct Geometry;
+
+// The scene's geometry, its checks printed when `print`; throws SceneError
+// when no fluid path percolates along the forcing or the run would not fit
+// the machine's memory.
+Geometry checked_geometry(const Scene& scene, bool print);
 
 // Runs a scene to its end time or steady state, writing output; throws
 // SceneError/OutputError on bad input.

@@ -2,9 +2,11 @@
 // A run's complete description, in SI units, independent of the file format.
 // Every field has the default a scene file may omit (see cases/README.md).
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "geometry/image.hpp"
 #include "scene/options.hpp"
 
 namespace poresph {
@@ -24,7 +26,12 @@ struct Scene {
   int dim = 3;
   std::array<double, 3> box{0, 0, 0};  // periodic cell side lengths [m]
   double dx = 0.0;                     // particle spacing [m]
-  std::vector<SolidSpec> solids;
+  std::vector<SolidSpec> solids;       // [[grain]], geometry.grains or geometry.lattice, [[wall]]
+  // A segmented image ([image]): one lattice point per (coarsened) voxel,
+  // solid or pore, with its crop, mirror and closed sides applied.
+  std::shared_ptr<const VoxelImage> image;
+  double image_porosity = -1.0;  // pore fraction of the image as read and cropped
+  std::string origin;            // the scene file, for messages
 
   // Fluid
   double rho0 = 1000.0;                       // reference density [kg/m^3]

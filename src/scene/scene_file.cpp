@@ -8,7 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "solver/lattice_count.hpp"
+#include "geometry/grains.hpp"
+#include "geometry/image.hpp"
 
 namespace poresph {
 
@@ -34,6 +35,44 @@ const std::vector<Key>& schema() {
        "(at most pi/4 = 0.785 in 2D, pi/6 = 0.5236 in 3D)."},
       {"grain[].diameter", "number", "m", "required", "Diameter of a circular (2D) or spherical (3D) grain."},
       {"grain[].centre", "array of numbers", "m", "cell centre", "Centre of the grain."},
+      {"geometry.grains", "string", "", "",
+       "A grain file (relative to the scene file): one grain per line, x, y[, z] and diameter in m, separated by "
+       "commas or spaces; '#' comments and one header line are skipped. Needs cell.size."},
+      {"geometry.lattice", "string", "", "",
+       "A regular array of geometry.grain_diameter grains that sets the cell: square or hexagonal (2D), sc, bcc or "
+       "fcc (3D)."},
+      {"geometry.grain_diameter", "number", "m", "required (lattice)", "Grain diameter of geometry.lattice."},
+      {"geometry.solid_fraction", "number", "", "", "geometry.lattice: the solid fraction that sets the lattice."},
+      {"geometry.lattice_constant", "number", "m", "",
+       "Instead of geometry.solid_fraction: the unit-cell side (hexagonal: the grain spacing; the cell is a x a sqrt 3)."},
+      {"geometry.cells", "array of integers", "", "1 per axis", "geometry.lattice: unit cells along each axis."},
+      {"image.file", "string", "", "",
+       "A segmented image (relative to the scene file) that is the cell: one lattice point per voxel (after "
+       "image.coarsen). Replaces cell, resolution and grains."},
+      {"image.format", "string", "", "from the extension",
+       "raw (.raw, .bin, .dat), tiff (.tif, .tiff: one page per z slice) or hdf5 (.h5, .hdf5)."},
+      {"image.voxel_size", "number", "m", "required (image)", "Side of one voxel of the file."},
+      {"image.solid_labels", "array of integers", "", "required (or pore_labels)",
+       "Labels of the solid voxels; every other label is pore. PoreSpy and LBPM store solid as 0, PuMA as 1."},
+      {"image.pore_labels", "array of integers", "", "", "Instead of solid_labels: the pore labels; every other is solid."},
+      {"image.size", "array of integers", "", "required (raw)", "raw: voxels along x, y[, z]."},
+      {"image.data_type", "string", "", "uint8", "raw: uint8 or uint16."},
+      {"image.byte_order", "string", "", "little", "raw, uint16: little or big (endian)."},
+      {"image.axis_order", "string", "", "xyz (raw), zyx (hdf5)",
+       "raw and hdf5: the axes from fastest- to slowest-varying in the file: xyz (ImageJ, Avizo, LBPM raw files; "
+       "a numpy array indexed [z, y, x]) or zyx (a numpy array indexed [x, y, z], as PoreSpy's, written by "
+       "tofile or h5py). tiff: x along a row, y down the rows, z the page."},
+      {"image.header_bytes", "integer", "", "0", "raw: bytes to skip before the voxels."},
+      {"image.dataset", "string", "", "the only dataset", "hdf5: path of the dataset."},
+      {"image.crop_origin", "array of integers", "", "0 per axis", "First voxel of the sub-volume to use."},
+      {"image.crop_size", "array of integers", "", "the whole image", "Voxels of the sub-volume along each axis."},
+      {"image.coarsen", "integer", "", "1",
+       "Merge blocks of coarsen^D voxels into one lattice point (solid where more than half is solid)."},
+      {"image.flow_boundary", "string", "", "periodic",
+       "Along the forcing: periodic (as is) or mirror (the image followed by its mirror image, periodic by "
+       "construction; doubles the cell)."},
+      {"image.side_boundary", "string", "", "periodic",
+       "On the faces parallel to the forcing: periodic (as is) or closed (a solid wall one kernel support thick)."},
       {"wall[].axis", "string", "", "required", "Normal of a solid slab: x, y or z."},
       {"wall[].from", "number", "m", "required", "Slab start along its axis (0 <= from < to <= cell side)."},
       {"wall[].to", "number", "m", "required", "Slab end along its axis."},
@@ -171,6 +210,18 @@ class Reader {
     for (int d = 0; d < dim; ++d) out[d] = number(arr->get(d), label + "[" + std::to_string(d) + "]");
     return out;
   }
+  std::array<int, 3> integers(const toml::node* n, const std::string& label, int count, long lowest) const {
+    const auto* arr = n->as_array();
+    if (!arr || static_cast<int>(arr->size()) != count)
+      error(label, "expected an array of " + std::to_string(count) + " integers");
+    std::array<int, 3> out{1, 1, 1};
+    for (int d = 0; d < count; ++d) {
+      const long v = integer(arr->get(d), label + "[" + std::to_string(d) + "]");
+      if (v < lowest) error(label, "expected integers of at least " + std::to_string(lowest));
+      out[d] = static_cast<int>(v);
+    }
+    return out;
+  }
   template <class T>
   T choice(const toml::node* n, const std::string& label, const std::map<std::string, T>& options) const {
     const std::string s = string(n, label);
@@ -266,6 +317,130 @@ void apply_override(toml::table& root, const std::string& assignment, const std:
   tbl->insert_or_assign(name, *parsed.get("v"));
 }
 
+// A file named in a scene, relative to the scene file's folder.
+std::string beside(const std::string& scene_file, const std::string& file) {
+  const auto slash = scene_file.find_last_of('/');
+  return file.empty() || file[0] == '/' || slash == std::string::npos ? file : scene_file.substr(0, slash + 1) + file;
+}
+
+// [image]: reads, segments, crops and coarsens the file, applies the
+// boundary treatment along the forcing, and sets the cell and the spacing.
+void read_image_table(Scene& s, Reader& r, const toml::table& t) {
+  auto get = [&](const char* key) { return r.find(t, key, std::string("image.") + key); };
+  auto positive_integer = [&](const char* key, long fallback) {
+    const auto* n = get(key);
+    if (!n) return fallback;
+    const long v = r.integer(n, std::string("image.") + key);
+    if (v < 1) r.error(std::string("image.") + key, "expected a positive integer, got " + std::to_string(v));
+    return v;
+  };
+  auto integer_array = [&](const char* key, long lowest) {
+    return r.integers(get(key), std::string("image.") + key, s.dim, lowest);
+  };
+  ImageSource src;
+  src.dim = s.dim;
+  const auto* file = get("file");
+  if (!file) r.error("image.file", "missing (the image file)");
+  const std::string name = r.string(file, "image.file");
+  src.file = beside(s.origin, name);
+  const std::string ext = name.substr(name.find_last_of('.') + 1);
+  const std::map<std::string, ImageFormat> formats{
+      {"raw", ImageFormat::Raw}, {"tiff", ImageFormat::Tiff}, {"hdf5", ImageFormat::Hdf5}};
+  if (const auto* f = get("format")) {
+    src.format = r.choice(f, "image.format", formats);
+  } else {
+    const std::map<std::string, ImageFormat> by_ext{{"raw", ImageFormat::Raw}, {"bin", ImageFormat::Raw},
+                                                    {"dat", ImageFormat::Raw}, {"tif", ImageFormat::Tiff},
+                                                    {"tiff", ImageFormat::Tiff}, {"h5", ImageFormat::Hdf5},
+                                                    {"hdf5", ImageFormat::Hdf5}};
+    const auto it = by_ext.find(ext);
+    if (it == by_ext.end()) r.error("image.format", "missing, and the extension '." + ext + "' does not name one");
+    src.format = it->second;
+  }
+  const bool raw = src.format == ImageFormat::Raw;
+  for (const char* key : {"size", "data_type", "byte_order", "header_bytes"})
+    if (!raw && get(key)) r.error(std::string("image.") + key, "applies to raw files only");
+  if (src.format != ImageFormat::Hdf5 && get("dataset")) r.error("image.dataset", "applies to hdf5 files only");
+  if (src.format == ImageFormat::Tiff && get("axis_order"))
+    r.error("image.axis_order", "a TIFF stack is x along a row, y down the rows, z the page");
+  if (raw) {
+    const auto* size = get("size");
+    if (!size) r.error("image.size", "missing (voxels along each axis of the raw file)");
+    src.size = integer_array("size", 1);
+    if (const auto* n = get("data_type"))
+      src.bytes = r.choice(n, "image.data_type", std::map<std::string, int>{{"uint8", 1}, {"uint16", 2}});
+    if (const auto* n = get("byte_order"))
+      src.big_endian = r.choice(n, "image.byte_order", std::map<std::string, bool>{{"little", false}, {"big", true}});
+    src.header_bytes = get("header_bytes") ? positive_integer("header_bytes", 0) : 0;
+  }
+  src.x_fastest = src.format != ImageFormat::Hdf5;
+  if (const auto* n = get("axis_order"))
+    src.x_fastest = r.choice(n, "image.axis_order",
+                             std::map<std::string, bool>{{s.dim == 3 ? "xyz" : "xy", true},
+                                                         {s.dim == 3 ? "zyx" : "yx", false}});
+  if (const auto* n = get("dataset")) src.dataset = r.string(n, "image.dataset");
+  const auto* solid = get("solid_labels");
+  const auto* pore = get("pore_labels");
+  if (!solid == !pore) r.error("image.solid_labels", "give either image.solid_labels or image.pore_labels");
+  const std::string labels_key = solid ? "image.solid_labels" : "image.pore_labels";
+  const auto* labels = (solid ? solid : pore)->as_array();
+  if (!labels || labels->empty()) r.error(labels_key, "expected an array of integer labels");
+  for (std::size_t i = 0; i < labels->size(); ++i) {
+    const long v = r.integer(labels->get(i), labels_key + "[" + std::to_string(i) + "]");
+    if (v < 0 || v > 65535) r.error(labels_key, "expected labels from 0 to 65535");
+    src.labels.insert(static_cast<int>(v));
+  }
+  src.labels_are_pore = pore != nullptr;
+  const auto* voxel = get("voxel_size");
+  if (!voxel) r.error("image.voxel_size", "missing (the side of one voxel in m)");
+  const double voxel_size = r.number(voxel, "image.voxel_size");
+  if (!(voxel_size > 0)) r.error("image.voxel_size", "expected a positive value");
+  const long f = positive_integer("coarsen", 1);
+  enum { Periodic, Mirror, Closed };
+  const int flow = get("flow_boundary") ? r.choice(get("flow_boundary"), "image.flow_boundary",
+                                                   std::map<std::string, int>{{"periodic", Periodic}, {"mirror", Mirror}})
+                                        : Periodic;
+  const int side = get("side_boundary") ? r.choice(get("side_boundary"), "image.side_boundary",
+                                                   std::map<std::string, int>{{"periodic", Periodic}, {"closed", Closed}})
+                                        : Periodic;
+
+  VoxelImage image;
+  std::string key = "image.file";
+  try {
+    image = read_image(src);
+    key = "image.crop_size";
+    if (get("crop_origin") || get("crop_size")) {
+      const std::array<int, 3> origin = get("crop_origin") ? integer_array("crop_origin", 0) : std::array<int, 3>{};
+      std::array<int, 3> size = image.n;
+      if (get("crop_size")) size = integer_array("crop_size", 1);
+      else
+        for (int d = 0; d < s.dim; ++d) size[d] -= origin[d];
+      image = crop(image, origin, size);
+    }
+    s.image_porosity = image.porosity();
+    key = "image.coarsen";
+    if (f > 1) image = coarsen(image, static_cast<int>(f));
+  } catch (const ImageError& e) {
+    r.error(key, e.what());
+  }
+  s.dx = voxel_size * f;
+  int axis = -1;
+  for (int d = 0; d < s.dim; ++d)
+    if (s.body_force[d] != 0 && (axis < 0 || std::abs(s.body_force[d]) > std::abs(s.body_force[axis]))) axis = d;
+  if (flow != Periodic || side != Periodic) {
+    if (axis < 0) r.error(flow != Periodic ? "image.flow_boundary" : "image.side_boundary", "needs a body force");
+    for (int d = 0; d < s.dim; ++d)
+      if (d != axis && s.body_force[d] != 0)
+        r.error("forcing.body_force", "mirror and closed image boundaries need a body force along one axis");
+  }
+  if (flow == Mirror) image = mirror(image, axis);
+  if (side == Closed) {
+    image = close_sides(image, axis, static_cast<int>(std::ceil(kernel_support(s) / s.dx - 1e-9)));
+  }
+  for (int d = 0; d < s.dim; ++d) s.box[d] = image.n[d] * s.dx;
+  s.image = std::make_shared<const VoxelImage>(std::move(image));
+}
+
 }  // namespace
 
 const char* to_string(KernelType k) {
@@ -307,11 +482,52 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   s.dim = static_cast<int>(r.integer(dim, "scene.dimension"));
   if (s.dim != 2 && s.dim != 3) r.error("scene.dimension", "expected 2 or 3, got " + std::to_string(s.dim));
 
+  s.origin = path;
   auto positive = [&](const toml::node* n, const std::string& label) {
     const double v = r.number(n, label);
     if (!(v > 0)) r.error(label, "expected a positive value, got " + std::to_string(v));
     return v;
   };
+  const bool has_image = root.get("image") != nullptr;
+  if (has_image)
+    for (const char* other : {"cell", "resolution", "grain", "geometry", "wall"})
+      if (root.get(other))
+        r.error(other, std::string("the image sets the cell and the spacing: remove [") + other + "] (or the image)");
+
+  // geometry.lattice: a regular array that sets the cell.
+  const auto* preset_name = get("geometry", "lattice");
+  LatticePreset preset;
+  double preset_diameter = 0, preset_constant = 0;
+  std::array<int, 3> preset_cells{1, 1, 1};
+  if (preset_name) {
+    if (root.get("grain")) r.error("geometry.lattice", "give either geometry.lattice or [[grain]] tables, not both");
+    if (get("cell", "size") || get("cell", "solid_fraction"))
+      r.error("geometry.lattice", "sets the cell: remove cell.size and cell.solid_fraction");
+    try {
+      preset = lattice_preset(r.string(preset_name, "geometry.lattice"), s.dim);
+    } catch (const GrainError& e) {
+      r.error("geometry.lattice", e.what());
+    }
+    const auto* d = get("geometry", "grain_diameter");
+    if (!d) r.error("geometry.grain_diameter", "missing (the grain diameter of geometry.lattice in m)");
+    preset_diameter = positive(d, "geometry.grain_diameter");
+    const auto* fraction = get("geometry", "solid_fraction");
+    const auto* constant = get("geometry", "lattice_constant");
+    if (!fraction == !constant)
+      r.error("geometry.solid_fraction", "give either geometry.solid_fraction or geometry.lattice_constant");
+    if (fraction) try {
+        preset_constant =
+            lattice_constant_for(preset, preset_diameter, r.number(fraction, "geometry.solid_fraction"));
+      } catch (const GrainError& e) {
+        r.error("geometry.solid_fraction", e.what());
+      }
+    else
+      preset_constant = positive(constant, "geometry.lattice_constant");
+    if (auto n = get("geometry", "cells")) preset_cells = r.integers(n, "geometry.cells", s.dim, 1);
+  } else {
+    for (const char* key : {"grain_diameter", "solid_fraction", "lattice_constant", "cells"})
+      if (get("geometry", key)) r.error(std::string("geometry.") + key, "needs geometry.lattice");
+  }
 
   // Grains first: the cell may be sized from the grain.
   std::vector<std::pair<SolidSpec, bool>> grains;  // spec, centre given
@@ -350,13 +566,29 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     const double D = grains[0].first.diameter;
     const double side = s.dim == 3 ? D * std::cbrt(M_PI / (6 * c)) : D * std::sqrt(M_PI / (4 * c));
     s.box = {side, side, s.dim == 3 ? side : 0.0};
-  } else {
+  } else if (!has_image && !preset_name) {
     r.error("cell.size", "missing (give cell.size or cell.solid_fraction)");
   }
   for (auto& [spec, centred] : grains) {
     if (!centred)
       for (int d = 0; d < s.dim; ++d) spec.centre[d] = 0.5 * s.box[d];
     s.solids.push_back(spec);
+  }
+  double file_mean_diameter = 0;
+  if (const auto* file = get("geometry", "grains")) {
+    if (!size) r.error("geometry.grains", "needs cell.size");
+    try {
+      const auto list = read_grain_file(beside(path, r.string(file, "geometry.grains")), s.dim);
+      for (const auto& g : list) {
+        SolidSpec spec;
+        spec.centre = g.centre;
+        spec.diameter = g.diameter;
+        s.solids.push_back(spec);
+        file_mean_diameter += g.diameter / list.size();
+      }
+    } catch (const GrainError& e) {
+      r.error("geometry.grains", e.what());
+    }
   }
 
   if (const auto* w = root.get("wall")) {
@@ -391,9 +623,12 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.dx = positive(spacing, "resolution.spacing");
   } else if (per) {
     const long k = r.integer(per, "resolution.per_diameter");
-    if (grains.empty()) r.error("resolution.per_diameter", "needs a [[grain]]");
+    // Per diameter of the first [[grain]], the lattice's grains or the mean of the grain file.
+    const double diameter =
+        !grains.empty() ? grains[0].first.diameter : preset_name ? preset_diameter : file_mean_diameter;
+    if (diameter == 0) r.error("resolution.per_diameter", "needs a grain ([[grain]], geometry.lattice or geometry.grains)");
     if (k < 2) r.error("resolution.per_diameter", "expected at least 2, got " + std::to_string(k));
-    s.dx = grains[0].first.diameter / k;
+    s.dx = diameter / k;
     // Round the cell to whole spacings when it was derived from a solid
     // fraction, and refuse a rounding that changes the fraction by over 1 %.
     if (fraction) {
@@ -408,8 +643,36 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     for (auto& g : s.solids)
       if (g.kind == SolidSpec::Sphere && grains.size() == 1 && !grains[0].second)
         for (int d = 0; d < s.dim; ++d) g.centre[d] = 0.5 * s.box[d];
-  } else {
+  } else if (!has_image) {
     r.error("resolution.spacing", "missing (give resolution.spacing or resolution.per_diameter)");
+  }
+  if (preset_name) {
+    // Unit cells of whole spacings, refused where that changes the solid
+    // fraction by over 1 %.
+    std::array<double, 3> unit{0, 0, 0};
+    double change = 1;
+    for (int d = 0; d < s.dim; ++d) {
+      const double exact = preset.cell_shape[d] * preset_constant;
+      unit[d] = std::max(1.0, std::round(exact / s.dx)) * s.dx;
+      change *= exact / unit[d];
+      s.box[d] = unit[d] * preset_cells[d];
+    }
+    if (std::abs(change - 1) > 0.01)
+      r.error("resolution.spacing",
+              "a unit cell of whole spacings changes the solid fraction of the " + preset.name + " array by " +
+                  std::to_string(100 * (change - 1)) + " %; a spacing of " +
+                  std::to_string(preset_constant / std::round(preset_constant / s.dx)) +
+                  " m divides the lattice constant " + std::to_string(preset_constant) + " m");
+    std::array<int, 3> c{0, 0, 0};
+    for (c[2] = 0; c[2] < (s.dim == 3 ? preset_cells[2] : 1); ++c[2])
+      for (c[1] = 0; c[1] < preset_cells[1]; ++c[1])
+        for (c[0] = 0; c[0] < preset_cells[0]; ++c[0])
+          for (const auto& site : preset.sites) {
+            SolidSpec spec;
+            spec.diameter = preset_diameter;
+            for (int d = 0; d < s.dim; ++d) spec.centre[d] = (site[d] + c[d]) * unit[d];
+            s.solids.push_back(spec);
+          }
   }
 
   if (auto n = get("fluid", "density")) s.rho0 = positive(n, "fluid.density");
@@ -511,6 +774,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto n = get("output", "snapshot_interval")) s.snapshot_interval = positive(n, "output.snapshot_interval");
   if (auto n = get("output", "plane_velocities")) s.plane_velocities = r.boolean(n, "output.plane_velocities");
 
+  if (has_image) read_image_table(s, r, table("image"));
   if (auto_c) {
     if (!s.fixed_particles) r.error("fluid.sound_speed", "auto needs numerics.particles = \"fixed\" or \"eulerian\"");
     s.c = auto_sound_speed(s);
@@ -539,7 +803,7 @@ void validate_scene(const Scene& s, const std::string& origin) {
   auto error = [&](const std::string& key, const std::string& what) {
     throw SceneError(origin + ": key '" + key + "': " + what);
   };
-  const double support = (s.kernel == KernelType::Quintic ? 3.0 : 2.0) * s.h_ratio * s.dx;
+  const double support = kernel_support(s);
   for (int d = 0; d < s.dim; ++d) {
     const double cells = s.box[d] / s.dx;
     if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
@@ -570,14 +834,9 @@ void validate_scene(const Scene& s, const std::string& origin) {
     }
   }
   if (s.initial == "taylor_green" && s.dim != 2) error("fluid.initial", "taylor_green needs dimension 2");
-  int fluid = 0;
-  try {
-    fluid = lattice_fluid_count(s);
-  } catch (const std::invalid_argument& e) {
-    error("resolution.spacing", e.what());
-  }
-  if (fluid == 0) error("resolution.spacing", "the scene holds no fluid particle");
 }
+
+double kernel_support(const Scene& s) { return (s.kernel == KernelType::Quintic ? 3.0 : 2.0) * s.h_ratio * s.dx; }
 
 std::string scene_key_reference() {
   std::ostringstream out;

@@ -30,6 +30,9 @@ void validate_scene(const Scene& scene, const std::string& origin);
 constexpr double auto_density_variation = 1e-3;
 double auto_sound_speed(const Scene& scene);
 
+// The kernel's support radius 2 h (3 h for the quintic) [m].
+double kernel_support(const Scene& scene);
+
 const char* to_string(KernelType k);
 const char* to_string(WallModel w);
 const char* to_string(ViscosityForm v);

@@ -2,7 +2,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "solver/lattice_count.hpp"
 #include "solver/solver_impl.hpp"
 
 namespace poresph {
@@ -44,10 +43,6 @@ std::string sound_speed_hint(const Scene& scene, double v_max, double density_de
        << "al. 1997: c^2 >= max(V^2, nu V / L, F L) / delta with V = " << v_max << " m/s, L = " << L << " m, F = " << F
        << " m/s^2); fluid.sound_speed = " << std::max(morris, scaled) << " m/s keeps delta near " << delta;
   return hint.str();
-}
-
-int lattice_fluid_count(const Scene& scene) {
-  return scene.dim == 2 ? build_lattice<2>(scene).fluid : build_lattice<3>(scene).fluid;
 }
 
 template class Solver<2, CubicSpline<2>>;

@@ -21,7 +21,8 @@
 #include "core/config.hpp"
 #include "neighbors/traversal.hpp"
 #include "neighbors/verlet_list.hpp"
-#include "solver/geometry.hpp"
+#include "geometry/lattice.hpp"
+#include "geometry/shapes.hpp"
 #include "solver/interactions.hpp"
 #include "solver/step_control.hpp"
 
@@ -52,7 +53,10 @@ class Solver {
   using memory_space = typename ExecSpace::memory_space;
   using particles_type = Particles<D, memory_space>;
 
+  // The scene's geometry is built here, or passed in when the caller has
+  // built it already (build_geometry(scene, kernel_support(scene))).
   explicit Solver(const Scene& scene, const ExecSpace& space = ExecSpace());
+  Solver(const Scene& scene, const Geometry& geometry, const ExecSpace& space = ExecSpace());
 
   // Advances one step of at most dt_cap seconds; throws InstabilityError.
   void step(double dt_cap = 1e300);

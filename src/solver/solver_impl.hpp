@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "scene/scene_file.hpp"
 #include "solver/solver.hpp"
 #include "solver/update_kernels.hpp"
 
@@ -39,6 +40,10 @@ double viscous_lattice_constant(const Kernel& kernel, double dx, ViscosityForm f
 
 template <int D, class Kernel, class ExecSpace>
 Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
+    : Solver(scene, build_geometry(scene, kernel_support(scene)), space) {}
+
+template <int D, class Kernel, class ExecSpace>
+Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometry, const ExecSpace& space)
     : scene_(scene),
       space_(space),
       model_{make_box<D>(scene),
@@ -65,7 +70,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
   model_.support2 = support() * support();
   for (int d = 0; d < D; ++d) model_.g[d] = scene.body_force[d];
 
-  const Lattice<D> lat = build_lattice<D>(scene);
+  const Lattice<D> lat = lattice_particles<D>(geometry.grid, scene);
   nfluid_ = lat.fluid;
   nsolid_ = lat.solid;
   const int n = nfluid_ + nsolid_;
@@ -109,9 +114,11 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const ExecSpace& space)
   Kokkos::parallel_for("poresph::derive_state", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
                        DeriveState<D, memory_space>{p_});
 
-  shapes_ = Kokkos::View<Shape<D>*, memory_space>("poresph::shapes", scene.solids.size());
+  // The guard against fluid inside solids: moving particles among shapes.
+  const std::size_t guarded = scene.fixed_particles || scene.image ? 0 : scene.solids.size();
+  shapes_ = Kokkos::View<Shape<D>*, memory_space>("poresph::shapes", guarded);
   auto shapes = Kokkos::create_mirror_view(shapes_);
-  for (std::size_t s = 0; s < scene.solids.size(); ++s) shapes(s) = make_shape<D>(scene.solids[s]);
+  for (std::size_t s = 0; s < guarded; ++s) shapes(s) = make_shape<D>(scene.solids[s]);
   Kokkos::deep_copy(shapes_, shapes);
 
   state_ = Kokkos::View<StepState, memory_space>("poresph::step_state");

@@ -5,7 +5,7 @@
 #include "core/box.hpp"
 #include "core/particles.hpp"
 #include "physics/fluid.hpp"
-#include "solver/geometry.hpp"
+#include "geometry/shapes.hpp"
 #include "solver/step_control.hpp"
 
 namespace poresph {

@@ -1,0 +1,49 @@
+#pragma once
+// The particles of a pore grid: fluid points and the solid points within
+// the kernel support of the fluid, on the lattice (i + 1/2) dx; a solid
+// particle moves with the prescribed velocity of a slab it lies in.
+#include <vector>
+
+#include "core/particles.hpp"
+#include "geometry/pore_grid.hpp"
+
+namespace poresph {
+
+template <int D>
+struct Lattice {
+  std::vector<Vec<D>> x;
+  std::vector<Vec<D>> velocity;
+  std::vector<std::uint8_t> type;
+  int fluid = 0, solid = 0;
+};
+
+template <int D>
+Lattice<D> lattice_particles(const PoreGrid& grid, const Scene& scene) {
+  Lattice<D> lat;
+  std::vector<const SolidSpec*> moving;
+  for (const auto& s : scene.solids)
+    if (s.kind == SolidSpec::Slab && (s.velocity[0] != 0 || s.velocity[1] != 0 || s.velocity[2] != 0))
+      moving.push_back(&s);
+  for (long k = 0; k < grid.size(); ++k) {
+    if (grid.point[k] == GridPoint::Buried) continue;
+    Vec<D> x;
+    long rest = k;
+    for (int d = 0; d < D; ++d) {
+      x[d] = (static_cast<double>(rest % grid.n[d]) + 0.5) * grid.dx;
+      rest /= grid.n[d];
+    }
+    const bool solid = grid.point[k] == GridPoint::Solid;
+    Vec<D> v = Vec<D>::zero();
+    if (solid)
+      for (const SolidSpec* s : moving)
+        if (s->lo < x[s->axis] && x[s->axis] < s->hi)
+          for (int d = 0; d < D; ++d) v[d] = s->velocity[d];
+    lat.x.push_back(x);
+    lat.velocity.push_back(v);
+    lat.type.push_back(solid ? Solid : Fluid);
+    (solid ? lat.solid : lat.fluid)++;
+  }
+  return lat;
+}
+
+}  // namespace poresph

@@ -1,0 +1,45 @@
+#pragma once
+// Solid shapes on the device: the signed distance the guard against fluid
+// inside solids measures.
+
+#include "core/box.hpp"
+#include "core/particles.hpp"
+#include "scene/scene.hpp"
+
+namespace poresph {
+
+template <int D>
+struct Shape {
+  int kind;  // SolidSpec::Kind
+  Vec<D> centre;
+  double radius;
+  int axis;
+  double lo, hi;
+
+  // Negative inside the solid, in metres (exact for spheres and slabs).
+  KOKKOS_INLINE_FUNCTION double signed_distance(const Vec<D>& x, const PeriodicBox<D>& box) const {
+    if (kind == SolidSpec::Sphere) return compat::sqrt(norm2(box.separation(x, centre))) - radius;
+    return compat::max(lo - x[axis], x[axis] - hi);
+  }
+};
+
+template <int D>
+Shape<D> make_shape(const SolidSpec& s) {
+  Shape<D> shape{};
+  shape.kind = s.kind;
+  for (int d = 0; d < D; ++d) shape.centre[d] = s.centre[d];
+  shape.radius = 0.5 * s.diameter;
+  shape.axis = s.axis;
+  shape.lo = s.lo;
+  shape.hi = s.hi;
+  return shape;
+}
+
+template <int D>
+PeriodicBox<D> make_box(const Scene& scene) {
+  PeriodicBox<D> box;
+  for (int d = 0; d < D; ++d) box.length[d] = scene.box[d];
+  return box;
+}
+
+}  // namespace poresph

@@ -27,6 +27,7 @@ find_package(TIFF REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(src)
 if(POREPH_BUILD_TESTS)

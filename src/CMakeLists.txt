@@ -21,7 +21,7 @@ target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen fmt::fmt P
 target_compile_options(poresph_lib PRIVATE -Wall -Wextra)
 
 add_executable(poresph app/main.cpp app/run.cpp app/workflows.cpp)
-target_link_libraries(poresph PRIVATE poresph::poresph CLI11::CLI11)
+target_link_libraries(poresph PRIVATE poresph::poresph CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(poresph PRIVATE -Wall -Wextra)
 
 # Host-only sources (no Kokkos): with Kokkos' nvcc_wrapper they are compiled

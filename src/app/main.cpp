@@ -40,7 +40,9 @@ int main(int argc, char* argv[]) {
   conv->add_option("--solvers", solver_names, "march and/or steady (default: the scene's run.solver)")
       ->delimiter(',')
       ->check(CLI::IsMember({"march", "steady"}));
-  for (auto* sub : {perm, conv}) {
+  auto* tensor = app.add_subcommand("tensor", "Permeability tensor: one run per axis, written to tensor.json");
+  tensor->add_option("case", opt.scene_file, "Scene file (TOML)")->required();
+  for (auto* sub : {perm, conv, tensor}) {
     sub->add_option("-o,--output", opt.output, "Output directory (default: runs/<scene name>-<command>)");
     sub->add_option("--set", overrides, "Override a scene key (repeatable)");
     sub->add_flag("--overwrite", opt.overwrite, "Replace the files of an existing output directory");
@@ -70,12 +72,15 @@ int main(int argc, char* argv[]) {
                     poresph::nominal_solid_fraction(scene), ref.source.c_str());
       return 0;
     }
-    if (opt.output.empty()) opt.output = "runs/" + scene.name + (*perm ? "-permeability" : *conv ? "-convergence" : "");
+    if (opt.output.empty())
+      opt.output = "runs/" + scene.name + (*perm ? "-permeability" : *conv ? "-convergence" : *tensor ? "-tensor" : "");
     poresph::compat::initialize(argc, argv);
     int status = 0;
     try {
       if (*perm)
         status = poresph::darcy_fit(scene, forces, opt);
+      else if (*tensor)
+        status = poresph::permeability_tensor(file, overrides, opt);
       else if (*conv) {
         std::vector<poresph::SolverKind> solvers;
         for (const auto& name : solver_names)

@@ -155,7 +155,7 @@ Geometry checked_geometry(const Scene& s, bool print) {
   if (print)
     for (const auto& line : describe(r, s)) std::printf("%s%s\n", line.rfind("warning:", 0) == 0 ? "" : "  ", line.c_str());
   if (!r.percolates)
-    throw SceneError(s.origin + ": key 'forcing.body_force': no fluid path connects the cell to its periodic image "
+    throw NoPercolation(s.origin + ": key 'forcing.body_force': no fluid path connects the cell to its periodic image "
                      "along " + std::string(1, "xyz"[r.axis]) + ": k = 0 along that axis, nothing to run");
   const double need = memory_estimate(r, s), have = available_memory();
   if (have > 0 && need > have) {

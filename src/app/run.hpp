@@ -2,7 +2,7 @@
 #include <array>
 #include <string>
 
-#include "scene/scene.hpp"
+#include "scene/scene_file.hpp"
 
 namespace poresph {
 
@@ -41,6 +41,11 @@ struct RunResult {
 };
 
 struct Geometry;
+
+// A scene whose pore space does not percolate along its forcing (k = 0 there).
+struct NoPercolation : SceneError {
+  using SceneError::SceneError;
+};
 
 // The scene's geometry, its checks printed when `print`; throws SceneError
 // when no fluid path percolates along the forcing or the run would not fit

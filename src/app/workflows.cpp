@@ -3,8 +3,10 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "geometry/pore_grid.hpp"
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
 
@@ -122,6 +124,129 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
               solver);
     }
   csv.close();
+  return 0;
+}
+
+namespace {
+
+constexpr double darcy = 9.869233e-13;  // m^2
+
+void print_matrix(const char* title, const Eigen::MatrixXd& k, double unit) {
+  std::printf("  %s\n", title);
+  for (int i = 0; i < k.rows(); ++i) {
+    std::printf("    %c [", "xyz"[i]);
+    for (int j = 0; j < k.cols(); ++j) std::printf(" %13.6g", k(i, j) / unit);
+    std::printf(" ]\n");
+  }
+}
+
+nlohmann::json rows(const Eigen::MatrixXd& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    out.push_back(row);
+  }
+  return out;
+}
+
+}  // namespace
+
+int permeability_tensor(const std::string& file, const std::vector<std::string>& overrides, const RunOptions& opt) {
+  const Scene base = load_scene(file, overrides);
+  const int D = base.dim;
+  double g = 0.0;
+  for (double f : base.body_force) g += f * f;
+  g = std::sqrt(g);
+  if (g == 0) throw SceneError(file + ": key 'forcing.body_force': the tensor needs a body-force magnitude");
+  OutputDir out(opt.output, opt.overwrite);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(D, D);
+  nlohmann::json runs = nlohmann::json::array();
+  std::printf("\nPermeability tensor of %s (%d runs, |F| = %g m/s^2 along each axis):\n", base.name.c_str(), D, g);
+  RunResult last;
+  for (int j = 0; j < D; ++j) {
+    std::vector<std::string> set = overrides;
+    std::string force = "forcing.body_force=[";
+    for (int d = 0; d < D; ++d) force += (d ? ", " : "") + std::to_string(d == j ? g : 0.0);
+    set.push_back(force + "]");
+    // Off-diagonal entries are small differences: 0.1 % unless the scene sets a tolerance.
+    Scene s = load_scene(file, set);
+    if (s.steady_tolerance <= 0) s.steady_tolerance = 1e-3;
+    const std::string axis(1, "xyz"[j]);
+    nlohmann::json run = {{"axis", axis}, {"output", opt.output + "/F_" + axis}};
+    try {
+      last = run_scene(s, sub_run(opt, "F_" + axis));
+    } catch (const NoPercolation& e) {
+      std::printf("  %s: no percolating path, k_i%s = 0\n", axis.c_str(), axis.c_str());
+      run["percolates"] = false;
+      runs.push_back(run);
+      continue;
+    }
+    if (last.exit_code != 0) return last.exit_code;
+    for (int i = 0; i < D; ++i) K(i, j) = s.mu * last.superficial_vector[i] / (s.rho0 * g);
+    std::printf("  %s: U_s along it %.6g m/s, %ld force evaluations, %.1f s, tortuosity %.4g\n", axis.c_str(),
+                last.superficial_vector[j], last.force_evaluations, last.wall_time, last.tortuosity);
+    run.update({{"percolates", true},
+                {"superficial_velocity_m_per_s", std::vector<double>(last.superficial_vector.begin(),
+                                                                     last.superficial_vector.begin() + D)},
+                {"tortuosity", last.tortuosity},
+                {"force_evaluations", last.force_evaluations},
+                {"wall_time_s", last.wall_time}});
+    runs.push_back(run);
+  }
+  const Eigen::MatrixXd sym = 0.5 * (K + K.transpose());
+  const double norm = K.norm();
+  double asymmetry = 0;
+  for (int i = 0; i < D; ++i)
+    for (int j = i + 1; j < D; ++j) asymmetry = std::max(asymmetry, std::abs(K(i, j) - K(j, i)));
+  asymmetry = norm > 0 ? asymmetry / norm : 0.0;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sym);
+  print_matrix("k [m^2] (column j: forcing along j)", K, 1.0);
+  print_matrix("k [darcy]", K, darcy);
+  print_matrix("k [millidarcy]", K, 1e-3 * darcy);
+  print_matrix("symmetric part [m^2]", sym, 1.0);
+  std::printf("  principal values [m^2] and directions (columns):\n");
+  for (int i = D - 1; i >= 0; --i) {
+    std::printf("    %13.6g (%9.4g mD) along (", eig.eigenvalues()(i), eig.eigenvalues()(i) / (1e-3 * darcy));
+    for (int d = 0; d < D; ++d) std::printf("%s%+.4f", d ? ", " : "", eig.eigenvectors()(d, i));
+    std::printf(")\n");
+  }
+  std::printf("  asymmetry max |k_ij - k_ji| / |k| = %.2e (|k|: Frobenius norm)\n", asymmetry);
+  const double k_mean = sym.trace() / D;
+  const double k_kc = kozeny_carman(last.porosity, last.specific_surface);
+  std::printf("  porosity %.6g, specific surface %.6g 1/m, mean principal k %.6g m^2; Kozeny-Carman %.6g m^2 "
+              "(k / k_KC %.3g)",
+              last.porosity, last.specific_surface, k_mean, k_kc, k_kc > 0 ? k_mean / k_kc : 0.0);
+  if (last.sauter_diameter > 0)
+    std::printf("; k / d^2 %.4g with the Sauter diameter %.6g m", k_mean / std::pow(last.sauter_diameter, 2),
+                last.sauter_diameter);
+  std::printf("\n");
+
+  nlohmann::json principal = nlohmann::json::array();
+  for (int i = D - 1; i >= 0; --i) {
+    std::vector<double> dir(D);
+    for (int d = 0; d < D; ++d) dir[d] = eig.eigenvectors()(d, i);
+    principal.push_back({{"k_m2", eig.eigenvalues()(i)}, {"direction", dir}});
+  }
+  nlohmann::json j = {{"scene", base.name},
+                      {"file", file},
+                      {"body_force_magnitude_m_per_s2", g},
+                      {"k_m2", rows(K)},
+                      {"k_darcy", rows(K / darcy)},
+                      {"k_millidarcy", rows(K / (1e-3 * darcy))},
+                      {"symmetric_m2", rows(sym)},
+                      {"principal", principal},
+                      {"asymmetry", asymmetry},
+                      {"porosity", last.porosity},
+                      {"specific_surface_per_m", last.specific_surface},
+                      {"kozeny_carman_m2", k_kc},
+                      {"runs", runs}};
+  if (last.sauter_diameter > 0) {
+    j["sauter_diameter_m"] = last.sauter_diameter;
+    j["k_over_d2"] = k_mean / std::pow(last.sauter_diameter, 2);
+  }
+  out.write_atomic("tensor.json", j.dump(2) + "\n");
+  std::printf("  output: %s\n", out.path().c_str());
   return 0;
 }
 

@@ -54,19 +54,20 @@ LatticePreset lattice_preset(const std::string& name, int dim) {
   LatticePreset p;
   p.name = name;
   p.dim = dim;
-  // Sites offset by a quarter cell: no grain centre on the cell's faces.
-  const double q = 0.25;
+  // Sites at the cell's corner and centres: on lattice points or midway
+  // between them for any whole number of spacings per cell, so every grain
+  // has the lattice's symmetry.
   if (dim == 2 && name == "square") {
     p.sites = {{0.5, 0.5, 0}};
   } else if (dim == 2 && name == "hexagonal") {
     p.cell_shape = {1, std::sqrt(3.0), 1};
-    p.sites = {{q, q, 0}, {q + 0.5, q + 0.5, 0}};
+    p.sites = {{0, 0, 0}, {0.5, 0.5, 0}};
   } else if (dim == 3 && name == "sc") {
     p.sites = {{0.5, 0.5, 0.5}};
   } else if (dim == 3 && name == "bcc") {
-    p.sites = {{q, q, q}, {q + 0.5, q + 0.5, q + 0.5}};
+    p.sites = {{0, 0, 0}, {0.5, 0.5, 0.5}};
   } else if (dim == 3 && name == "fcc") {
-    p.sites = {{q, q, q}, {q + 0.5, q + 0.5, q}, {q + 0.5, q, q + 0.5}, {q, q + 0.5, q + 0.5}};
+    p.sites = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
   } else {
     throw GrainError(dim == 2 ? "expected square or hexagonal (2D), got '" + name + "'"
                               : "expected sc, bcc or fcc (3D), got '" + name + "'");

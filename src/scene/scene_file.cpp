@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -647,8 +648,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     r.error("resolution.spacing", "missing (give resolution.spacing or resolution.per_diameter)");
   }
   if (preset_name) {
-    // Unit cells of whole spacings, refused where that changes the solid
-    // fraction by over 1 %.
+    // Unit cells of whole spacings: per_diameter takes the nearest spacing
+    // that divides the lattice constant; a given spacing is refused where the
+    // rounding changes the solid fraction by over 1 %.
+    if (per) s.dx = preset_constant / std::max(1.0, std::round(preset_constant / s.dx));
     std::array<double, 3> unit{0, 0, 0};
     double change = 1;
     for (int d = 0; d < s.dim; ++d) {
@@ -658,11 +661,15 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       s.box[d] = unit[d] * preset_cells[d];
     }
     if (std::abs(change - 1) > 0.01)
-      r.error("resolution.spacing",
-              "a unit cell of whole spacings changes the solid fraction of the " + preset.name + " array by " +
-                  std::to_string(100 * (change - 1)) + " %; a spacing of " +
-                  std::to_string(preset_constant / std::round(preset_constant / s.dx)) +
-                  " m divides the lattice constant " + std::to_string(preset_constant) + " m");
+    {
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "a unit cell of whole spacings changes the solid fraction of the %s array by %+.2f %%; a spacing "
+                    "of %.10g m divides the lattice constant %.10g m (or give resolution.per_diameter)",
+                    preset.name.c_str(), 100 * (change - 1), preset_constant / std::round(preset_constant / s.dx),
+                    preset_constant);
+      r.error("resolution.spacing", msg);
+    }
     std::array<int, 3> c{0, 0, 0};
     for (c[2] = 0; c[2] < (s.dim == 3 ? preset_cells[2] : 1); ++c[2])
       for (c[1] = 0; c[1] < preset_cells[1]; ++c[1])

@@ -176,6 +176,13 @@ add_test(NAME ${POREPH_BACKEND}.cli.sound_speed_auto
                  --set resolution.spacing=0.00025 -o ${RUNS}/sound_speed_auto --overwrite --quiet)
 set_tests_properties(${POREPH_BACKEND}.cli.sound_speed_auto PROPERTIES
                      PASS_REGULAR_EXPRESSION "sound speed auto: c = 11.71 m/s.*max density deviation [0-9.]+e-0[34]")
+# Real media (tests/cli/real_media.py): image readers against grains and
+# presets, malformed files, supercells, tensor symmetry, channel and laminate
+# images against their exact k, percolation and the throat check.
+foreach(media readers malformed supercell symmetry exact percolation)
+  add_test(NAME ${POREPH_BACKEND}.media.${media}
+           COMMAND /usr/bin/python3 ${CLI_DIR}/real_media.py ${POREPH_EXE} ${RUNS}/media_${media} ${media})
+endforeach()
 # The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
 add_test(NAME ${POREPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${POREPH_EXE}

@@ -1,0 +1,388 @@
+#!/usr/bin/python3
+"""Real media: grain files, lattice presets and voxel images, and the
+permeability tensor, run through the real executable.
+
+    real_media.py POREPH_EXE WORKDIR TEST
+
+TEST is one of: readers, malformed, supercell, symmetry, exact, percolation.
+Each prints the numbers it compares and exits non-zero on a failure.
+"""
+import json
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+import tifffile
+
+EXE, WORK, TEST = sys.argv[1], sys.argv[2], sys.argv[3]
+os.makedirs(WORK, exist_ok=True)
+failures = []
+
+FIXED = """
+[fluid]
+sound_speed = 10.0
+[numerics]
+particles = "fixed"
+"""
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def write(name, text):
+    path = os.path.join(WORK, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def run(args, expect=0):
+    p = subprocess.run([EXE] + args, capture_output=True, text=True)
+    if p.returncode != expect:
+        print(p.stdout, p.stderr)
+        raise SystemExit(f"{' '.join(args)}: exit {p.returncode}, expected {expect}")
+    return p
+
+
+def march(scene, name, steps=150, extra=()):
+    """k and the particle counts after a fixed number of marching steps."""
+    out = os.path.join(WORK, "runs", name)
+    # One sample at the start: the steps are not cut to land on sample times.
+    run(["run", scene, "-o", out, "--overwrite", "-q", "--set", "run.solver=march",
+         "--set", f"run.max_steps={steps}", "--set", "run.end_time=100", "--set", "output.sample_interval=1000"]
+        + list(extra))
+    r = json.load(open(os.path.join(out, "result.json")))
+    return r["permeability"]["k_darcy_m2"], r["particles"]["fluid"], r["particles"]["solid"]
+
+
+def tensor(scene, name, extra=()):
+    out = os.path.join(WORK, "runs", name)
+    run(["tensor", scene, "-o", out, "--overwrite"] + list(extra))
+    return json.load(open(os.path.join(out, "tensor.json")))
+
+
+def sphere_image(n, diameter):
+    """1 inside a sphere of `diameter` voxels centred in an n^3 cell, indexed [z, y, x]."""
+    c = np.arange(n) + 0.5 - n / 2
+    z, y, x = np.meshgrid(c, c, c, indexing="ij")
+    return (x * x + y * y + z * z < (diameter / 2) ** 2).astype(np.uint8)
+
+
+def image_scene(name, table, dim=3, force="[0.0, 0.0, -9.8]"):
+    return write(name + ".toml", f"""[scene]
+dimension = {dim}
+[image]
+{table}
+voxel_size = 0.0001
+[forcing]
+body_force = {force}
+{FIXED}[run]
+end_time = 1.0
+""")
+
+
+def readers():
+    n, diameter = 16, 10
+    im = sphere_image(n, diameter)  # [z, y, x]
+    im.tofile(os.path.join(WORK, "sc_xyz.raw"))  # x fastest
+    (im.astype(">u2") * 7).transpose(2, 1, 0).copy().tofile(os.path.join(WORK, "sc_zyx_be.raw"))  # z fastest
+    tifffile.imwrite(os.path.join(WORK, "sc.tif"), im * 255)
+    with h5py.File(os.path.join(WORK, "sc.h5"), "w") as f:
+        f["image"] = im.transpose(2, 1, 0)  # indexed [x, y, z], as PoreSpy's arrays
+    scenes = {
+        "raw uint8 xyz": image_scene("raw8", f'file = "sc_xyz.raw"\nsize = [{n}, {n}, {n}]\nsolid_labels = [1]'),
+        "raw uint16 big-endian zyx": image_scene(
+            "raw16", f'file = "sc_zyx_be.raw"\nsize = [{n}, {n}, {n}]\ndata_type = "uint16"\n'
+            'byte_order = "big"\naxis_order = "zyx"\npore_labels = [0]'),
+        "tiff stack": image_scene("tif", 'file = "sc.tif"\nsolid_labels = [255]'),
+        "hdf5 [x, y, z]": image_scene("h5", 'file = "sc.h5"\nsolid_labels = [1]'),
+    }
+    L, d = n * 0.0001, diameter * 0.0001
+    scenes["[[grain]]"] = write("grain.toml", f"""[scene]
+dimension = 3
+[cell]
+size = [{L}, {L}, {L}]
+[[grain]]
+diameter = {d}
+[resolution]
+spacing = 0.0001
+[forcing]
+body_force = [0.0, 0.0, -9.8]
+{FIXED}grain_volume = "inside"
+""")
+    scenes["geometry.lattice sc"] = write("preset.toml", f"""[scene]
+dimension = 3
+[geometry]
+lattice = "sc"
+grain_diameter = {d}
+lattice_constant = {L}
+[resolution]
+spacing = 0.0001
+[forcing]
+body_force = [0.0, 0.0, -9.8]
+{FIXED}grain_volume = "inside"
+""")
+    write("one.csv", f"x,y,z,diameter\n{L / 2},{L / 2},{L / 2},{d}\n")
+    scenes["geometry.grains file"] = write("file.toml", f"""[scene]
+dimension = 3
+[cell]
+size = [{L}, {L}, {L}]
+[geometry]
+grains = "one.csv"
+[resolution]
+spacing = 0.0001
+[forcing]
+body_force = [0.0, 0.0, -9.8]
+{FIXED}grain_volume = "inside"
+""")
+    results = {name: march(path, name.replace(" ", "_").replace("[", "").replace("]", "")) for name, path in
+               scenes.items()}
+    # A random, non-cubic image catches a swapped axis or dimension.
+    rand = (np.random.default_rng(1).random((8, 10, 12)) < 0.3).astype(np.uint8)  # [z, y, x]
+    rand.tofile(os.path.join(WORK, "rand_xyz.raw"))
+    rand.transpose(2, 1, 0).astype("<u2").copy().tofile(os.path.join(WORK, "rand_zyx.raw"))
+    tifffile.imwrite(os.path.join(WORK, "rand.tif"), rand)
+    with h5py.File(os.path.join(WORK, "rand.h5"), "w") as f:
+        f["image"] = rand.transpose(2, 1, 0)
+    with h5py.File(os.path.join(WORK, "rand_xyz.h5"), "w") as f:
+        f["scan/labels"] = rand  # indexed [z, y, x]
+    random_scenes = {
+        "raw uint8 xyz": 'file = "rand_xyz.raw"\nsize = [12, 10, 8]',
+        "raw uint16 little zyx": 'file = "rand_zyx.raw"\nsize = [12, 10, 8]\ndata_type = "uint16"\naxis_order = "zyx"',
+        "tiff stack": 'file = "rand.tif"',
+        "hdf5 [x, y, z]": 'file = "rand.h5"',
+        "hdf5 [z, y, x] in a group": 'file = "rand_xyz.h5"\ndataset = "scan/labels"\naxis_order = "xyz"',
+    }
+    u = {}
+    for name, table in random_scenes.items():
+        scene = image_scene("rand_" + str(len(u)), table + "\nsolid_labels = [1]", force="[2.0, 3.0, -9.8]")
+        out = os.path.join(WORK, "runs", "rand_" + str(len(u)))
+        run(["run", scene, "-o", out, "--overwrite", "-q", "--set", "run.max_steps=100", "--set", "run.end_time=100"])
+        u[name] = np.array(json.load(open(os.path.join(out, "result.json")))["final"]["superficial_velocity_m_per_s"])
+        print(f"  random 12 x 10 x 8, {name:28s} U_s = {u[name]} m/s")
+        check(np.abs(u[name] - u["raw uint8 xyz"]).max() <= 1e-12 * np.abs(u["raw uint8 xyz"]).max(),
+              f"random image, {name}: same U_s vector as the raw file")
+    k0, f0, s0 = results["raw uint8 xyz"]
+    solid_voxels = int(im.sum())
+    print(f"sphere of {diameter} voxels in {n}^3: {solid_voxels} solid voxels")
+    for name, (k, fluid, solid) in results.items():
+        print(f"  {name:28s} k = {k:.12e} m^2, {fluid} fluid, {solid} solid particles")
+        check(fluid == n ** 3 - solid_voxels, f"{name}: fluid particles = pore voxels")
+        check(abs(k / k0 - 1) < 1e-9, f"{name}: same k as the raw image to 1e-9 ({k / k0 - 1:+.1e})")
+
+
+def malformed():
+    good = sphere_image(8, 4)
+    good.tofile(os.path.join(WORK, "short.raw"))
+    open(os.path.join(WORK, "garbage.tif"), "wb").write(b"II*\0garbage")
+    open(os.path.join(WORK, "not.h5"), "wb").write(b"not an hdf5 file")
+    with h5py.File(os.path.join(WORK, "flat.h5"), "w") as f:
+        f["image"] = np.zeros((8, 8), np.uint8)
+    with h5py.File(os.path.join(WORK, "two.h5"), "w") as f:
+        f["a"] = good
+        f["b"] = good
+    tifffile.imwrite(os.path.join(WORK, "rgb.tif"), np.zeros((8, 8, 3), np.uint8), photometric="rgb")
+    write("bad.csv", "0.001 0.001 0.001 0.0005\n0.002 0.002 oops 0.0005\n")
+    cases = [
+        (image_scene("m_raw", 'file = "short.raw"\nsize = [8, 8, 9]\nsolid_labels = [1]'), "short.raw",
+         "holds 512 bytes"),
+        (image_scene("m_missing", 'file = "absent.raw"\nsize = [8, 8, 8]\nsolid_labels = [1]'), "absent.raw",
+         "cannot open"),
+        (image_scene("m_tif", 'file = "garbage.tif"\nsolid_labels = [1]'), "garbage.tif", "not a readable TIFF"),
+        (image_scene("m_rgb", 'file = "rgb.tif"\nsolid_labels = [1]'), "rgb.tif", "one unsigned 8- or 16-bit sample"),
+        (image_scene("m_h5", 'file = "not.h5"\nsolid_labels = [1]'), "not.h5", "not a readable HDF5"),
+        (image_scene("m_rank", 'file = "flat.h5"\nsolid_labels = [1]'), "flat.h5", "2 dimensions"),
+        (image_scene("m_two", 'file = "two.h5"\nsolid_labels = [1]'), "two.h5", "name one with image.dataset"),
+        (image_scene("m_crop", 'file = "short.raw"\nsize = [8, 8, 8]\nsolid_labels = [1]\ncrop_size = [9, 8, 8]'),
+         "image.crop_size", "leaves the image"),
+        (image_scene("m_labels", 'file = "short.raw"\nsize = [8, 8, 8]'), "image.solid_labels", "give either"),
+        (write("m_csv.toml", """[scene]
+dimension = 3
+[cell]
+size = [0.004, 0.004, 0.004]
+[geometry]
+grains = "bad.csv"
+[resolution]
+spacing = 0.0001
+""" + FIXED), "bad.csv:2", "expected 4 numbers"),
+    ]
+    for scene, name, reason in cases:
+        p = subprocess.run([EXE, "check", scene], capture_output=True, text=True)
+        msg = p.stderr.strip()
+        print(f"  exit {p.returncode}: {msg}")
+        check(p.returncode == 2 and name in msg and reason in msg and msg.count("\n") == 0,
+              f"{os.path.basename(scene)}: exit 2, one line naming {name} and '{reason}'")
+
+
+def supercell():
+    for dim, lattice, cells in ((2, "square", "[2, 2]"), (3, "sc", "[2, 2, 2]")):
+        force = "[0.0, -9.8]" if dim == 2 else "[0.0, 0.0, -9.8]"
+        base = f"""[scene]
+dimension = {dim}
+[geometry]
+lattice = "{lattice}"
+grain_diameter = 0.001
+solid_fraction = 0.2
+[resolution]
+per_diameter = 8
+[forcing]
+body_force = {force}
+{FIXED}"""
+        one = write(f"unit_{lattice}.toml", base)
+        many = write(f"super_{lattice}.toml", base.replace("solid_fraction = 0.2", f"solid_fraction = 0.2\ncells = {cells}"))
+        k1, f1, _ = march(one, f"unit_{lattice}", 300)
+        k8, f8, _ = march(many, f"super_{lattice}", 300)
+        grains = 4 if dim == 2 else 8
+        print(f"{lattice}: unit cell k = {k1:.12e} m^2 ({f1} fluid), {grains}-grain supercell {k8:.12e} m^2 ({f8} fluid)")
+        check(f8 == grains * f1, f"{lattice}: the supercell holds {grains} unit cells of fluid")
+        check(abs(k8 / k1 - 1) < 1e-10, f"{lattice}: supercell k equals the unit cell's to round-off ({k8 / k1 - 1:+.1e})")
+
+
+def symmetry():
+    sc = write("sym_sc.toml", f"""[scene]
+dimension = 3
+[geometry]
+lattice = "sc"
+grain_diameter = 0.001
+solid_fraction = 0.3
+[resolution]
+per_diameter = 10
+[forcing]
+body_force = [0.0, 0.0, -9.8]
+{FIXED}[run]
+solver = "steady"
+""")
+    t = tensor(sc, "tensor_sc")
+    k = np.array(t["k_m2"])
+    diag, off = np.diag(k), k - np.diag(np.diag(k))
+    print("SC tensor [m^2]:\n", k)
+    check(np.ptp(diag) / diag.mean() < 1e-3, f"SC: k_xx = k_yy = k_zz to {np.ptp(diag) / diag.mean():.1e}")
+    check(np.abs(off).max() < 1e-3 * diag.mean(), f"SC: off-diagonals {np.abs(off).max() / diag.mean():.1e} of the diagonal")
+
+    rect = write("sym_rect.toml", f"""[scene]
+dimension = 2
+[cell]
+size = [0.002, 0.001]
+[[grain]]
+diameter = 0.0006
+[resolution]
+spacing = 0.00005
+[forcing]
+body_force = [0.0, -9.8]
+{FIXED}[run]
+solver = "steady"
+""")
+    k = np.array(tensor(rect, "tensor_rect")["k_m2"])
+    print("rectangular array tensor [m^2]:\n", k)
+    check(abs(k[0, 1]) + abs(k[1, 0]) < 1e-3 * k.trace(), "rectangular: diagonal tensor")
+    check(abs(k[0, 0] / k[1, 1] - 1) > 0.2, f"rectangular: anisotropic, k_xx / k_yy = {k[0, 0] / k[1, 1]:.3f}")
+
+    # Two grains per cell, their offset (0.35, 0.4) cells: no mirror symmetry.
+    write("oblique.csv", "# x y diameter [m]\n0.0005 0.0005 0.0006\n0.0012 0.0013 0.0006\n")
+    oblique = write("sym_oblique.toml", f"""[scene]
+dimension = 2
+[cell]
+size = [0.002, 0.002]
+[geometry]
+grains = "oblique.csv"
+[resolution]
+spacing = 0.00005
+[forcing]
+body_force = [0.0, -9.8]
+{FIXED}[run]
+solver = "steady"
+""")
+    t = tensor(oblique, "tensor_oblique")
+    k = np.array(t["k_m2"])
+    print("oblique array tensor [m^2]:\n", k, "\nasymmetry", t["asymmetry"])
+    check(abs(k[0, 1]) > 1e-2 * k.trace() / 2, f"oblique: off-diagonal {k[0, 1] / (k.trace() / 2):.3f} of the mean diagonal")
+    check(t["asymmetry"] < 1e-2, f"oblique: asymmetry {t['asymmetry']:.1e} below 1 %")
+
+
+def exact():
+    # 2D channels: h fluid rows between 4 solid rows, flow along x, against
+    # k = h^3 / (12 H); the wall error converges at second order.
+    dx, errors = 0.0001, {}
+    for h in (8, 16, 32):
+        H = h + 4
+        im = np.zeros((H, 8), np.uint8)  # [y, x]
+        im[h:, :] = 1
+        im.tofile(os.path.join(WORK, f"channel{h}.raw"))
+        scene = image_scene(f"channel{h}", f'file = "channel{h}.raw"\nsize = [8, {H}]\nsolid_labels = [1]', dim=2,
+                            force="[9.8, 0.0]")
+        out = os.path.join(WORK, "runs", f"channel{h}")
+        run(["run", scene, "-o", out, "--overwrite", "-q", "--set", "run.solver=steady", "--set",
+             "run.steady_tolerance=1e-4"])
+        k = json.load(open(os.path.join(out, "result.json")))["permeability"]["k_darcy_m2"]
+        exact_k = (h * dx) ** 3 / (12 * H * dx)
+        errors[h] = k / exact_k - 1
+        print(f"channel of {h} rows: k = {k:.6e} m^2, exact h^3 / (12 H) = {exact_k:.6e} m^2, error {errors[h]:+.3%}")
+    for a, b in ((8, 16), (16, 32)):
+        order = np.log2(abs(errors[a] / errors[b]))
+        check(order > 1.5, f"channel: error falls at order {order:.2f} from {a} to {b} rows")
+    check(abs(errors[32]) < 5e-3, f"channel of 32 rows within 0.5 % ({errors[32]:+.3%})")
+
+    # 3D laminate: slabs normal to z; k_xx = k_yy = h^3 / (12 H), k_zz = 0.
+    h, H = 32, 36
+    lam = np.zeros((H, 6, 6), np.uint8)  # [z, y, x]
+    lam[h:, :, :] = 1
+    lam.tofile(os.path.join(WORK, "laminate.raw"))
+    scene = image_scene("laminate", f'file = "laminate.raw"\nsize = [6, 6, {H}]\nsolid_labels = [1]',
+                        force="[9.8, 0.0, 0.0]")
+    t = tensor(scene, "tensor_laminate", ["--set", "run.solver=steady"])
+    k = np.array(t["k_m2"])
+    exact_k = (h * dx) ** 3 / (12 * H * dx)
+    print("laminate tensor [m^2]:\n", k, f"\nexact in-plane {exact_k:.6e} m^2")
+    for i in (0, 1):
+        check(abs(k[i, i] / exact_k - 1) < 5e-3, f"laminate k_{'xy'[i]}{'xy'[i]} error {k[i, i] / exact_k - 1:+.3%}")
+    check(k[2, 2] == 0 and not t["runs"][2]["percolates"], "laminate: no path along z, k_zz = 0")
+
+
+def percolation():
+    # A 2D image: a channel along x and a closed cavity in the solid.
+    im = np.zeros((24, 12), np.uint8)  # [y, x]
+    im[8:, :] = 1
+    im[14:18, 3:7] = 0  # 16 pore voxels cut off from the channel
+    im.tofile(os.path.join(WORK, "cavity.raw"))
+    scene = image_scene("cavity", 'file = "cavity.raw"\nsize = [12, 24]\nsolid_labels = [1]', dim=2,
+                        force="[9.8, 0.0]")
+    out = run(["check", scene]).stdout
+    print(out)
+    check("16 fluid points (1.6e-07 m^2) cut off" in out, "cavity: 16 sealed points reported")
+    check(f"particles: {8 * 12} fluid" in out, "cavity: only the channel is fluid")
+    p = run(["run", scene, "--set", "forcing.body_force=[0.0, 9.8]", "-o", os.path.join(WORK, "runs", "nopath")],
+            expect=2)
+    print(p.stderr.strip())
+    check("no fluid path" in p.stderr and "k = 0" in p.stderr, "no path along y: exit 2 with k = 0")
+    check(not os.path.exists(os.path.join(WORK, "runs", "nopath")), "no path: no output directory")
+    # The throat check: two grains 0.15 mm apart at a spacing of 0.25 mm.
+    gap = write("gap.toml", """[scene]
+dimension = 2
+[cell]
+size = [0.01, 0.005]
+[[grain]]
+diameter = 0.002
+centre = [0.0025, 0.0025]
+[[grain]]
+diameter = 0.002
+centre = [0.00465, 0.0025]
+[resolution]
+spacing = 0.00025
+[forcing]
+body_force = [0.0, -9.8]
+""" + FIXED + "[run]\nend_time = 1.0\n")
+    out = run(["check", gap]).stdout
+    print(out)
+    check("warning: the gap between grains 0 and 1 is 0.6 spacings" in out, "throat of 0.15 mm at 0.25 mm warned")
+
+
+{"readers": readers, "malformed": malformed, "supercell": supercell, "symmetry": symmetry, "exact": exact,
+ "percolation": percolation}[TEST]()
+if failures:
+    print(f"{len(failures)} failure(s)")
+    sys.exit(1)

@@ -185,9 +185,10 @@ struct SteadyReport {
 // error of U_s), one time-series row per iteration; leaves the solution,
 // with its forces evaluated, in the solver's particles.
 template <int D, class Kernel>
-SteadyReport solve_steady(Solver<D, Kernel>& solver, const Scene& s, CsvWriter& series, const Vec<D>& along,
-                          bool progress, Clock::time_point wall_start) {
-  SteadySolver<D, Kernel> steady(solver, {s.anderson_depth, s.pseudo_steps, s.pseudo_sound_speed});
+SteadyReport solve_steady(Solver<D, Kernel>& solver, const Scene& s, const GeometryReport& geometry,
+                          CsvWriter& series, const Vec<D>& along, bool progress, Clock::time_point wall_start) {
+  SteadySolver<D, Kernel> steady(solver, {s.anderson_depth, s.pseudo_steps, s.pseudo_sound_speed,
+                                          kozeny_carman(geometry.porosity, geometry.specific_surface)});
   SteadyReport r;
   r.pseudo_dt = steady.pseudo_step();
   r.pseudo_sound_speed = steady.pseudo_sound_speed();
@@ -323,7 +324,7 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     if (steady_solver) {
       Vec<D> dir;
       for (int d = 0; d < D; ++d) dir[d] = g > 0 ? s.body_force[d] / g : 0.0;
-      report = solve_steady(solver, s, series, dir, progress, wall_start);
+      report = solve_steady(solver, s, geometry.report, series, dir, progress, wall_start);
       stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
       result.status = report.converged ? "steady" : "not converged";
       if (!report.converged) result.exit_code = 5, diagnosis = report.diagnosis;

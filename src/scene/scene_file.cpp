@@ -121,9 +121,9 @@ const std::vector<Key>& schema() {
        "Neighbour search of the pair loops: verlet (a list, rebuilt when a particle has moved skin/2) or cells."},
       {"numerics.anderson_depth", "integer", "", "16", "Steady solver: Anderson history length m (1 to 32)."},
       {"numerics.pseudo_steps", "integer", "", "1", "Steady solver: pseudo-time steps per fixed-point map."},
-      {"numerics.pseudo_sound_speed", "number", "m/s", "nu pi / longest cell side",
-       "Steady solver: sound speed c' of the pseudo-time iteration (changes no steady equation; below nu k_min / 2 "
-       "every pressure mode is overdamped)."},
+      {"numerics.pseudo_sound_speed", "number", "m/s", "nu (pi / L + L / (4 pi K))",
+       "Steady solver: sound speed c' of the pseudo-time iteration (changes no steady equation); the default, with L "
+       "the longest cell side and K the Kozeny-Carman estimate, overdamps every pressure mode (docs/steady-solver.md)."},
       {"run.solver", "string", "", "march",
        "march (integrate in time to end_time or steady state) or steady (fixed particles only: solve for the steady "
        "state directly, by Anderson-accelerated pseudo-time steps; docs/steady-solver.md)."},

@@ -11,11 +11,17 @@
 //
 // whose fixed points are exactly R(x) = 0: the marching's answer without its
 // physical transient. P only slows the pseudo-time sound speed to c', which
-// changes no steady equation: with c' below nu k_min / 2 (k_min = 2 pi / the
-// longest cell side) every pressure-velocity mode is overdamped, so the
-// pseudo-time spectrum is real and negative, from about -nu k_min^2 / 4 to
-// -nu / h^2, and a Krylov method needs O(L / h) iterations where the
-// marching needs O((L / h)^2) steps. With f_k = Phi(x_k) - x_k and the last
+// changes no steady equation. A pressure-velocity mode of wavenumber k is
+// damped at nu k^2 by viscosity and, in a porous medium of permeability K, at
+// about nu / K by the grains' drag: with c' below half the damping over k,
+//   c' = nu (k_min / 2 + 1 / (2 K k_min)),  k_min = 2 pi / the longest side,
+// every mode is overdamped, so the pseudo-time spectrum is real and negative,
+// and a Krylov method needs O(L / h) iterations where the marching needs
+// O((L / h)^2) steps. K is the Kozeny-Carman estimate (below the true K for
+// open arrays, so the drag term there stays small); c' is capped where the
+// acoustic pseudo step would fall below the viscous one. Without the drag
+// term a dense packing converges its pressure by Darcy diffusion at
+// c'^2 K / nu, some 2000 times slower (docs/steady-solver.md). With f_k = Phi(x_k) - x_k and the last
 // m differences dX, dF,
 //   gamma = argmin |f_k - dF gamma|,   x_{k+1} = x_k + f_k - (dX + dF) gamma,
 // which for a linear map is GMRES on (Phi - I); the Tait equation's weak
@@ -70,7 +76,8 @@ struct AndersonUpdate {
 struct SteadySettings {
   int depth = 10;                 // Anderson history m
   int map_steps = 1;              // pseudo-time steps per map
-  double pseudo_sound_speed = 0;  // c' [m/s]; 0: nu pi / L_max
+  double pseudo_sound_speed = 0;  // c' [m/s]; 0: from the cell and permeability_scale
+  double permeability_scale = 0;  // Kozeny-Carman estimate of K [m^2]; 0: none
 };
 
 template <int D, class Kernel, class ExecSpace = ExecutionSpace>
@@ -86,12 +93,18 @@ class SteadySolver {
     const double nu = sc.mu / sc.rho0;
     double longest = 0.0;
     for (int d = 0; d < D; ++d) longest = std::max(longest, sc.box[d]);
-    c_pseudo_ = settings.pseudo_sound_speed > 0 ? settings.pseudo_sound_speed : nu * compat::pi / longest;
+    const TimeStepRule rule = solver.time_step_rule();
+    if (settings.pseudo_sound_speed > 0) {
+      c_pseudo_ = settings.pseudo_sound_speed;
+    } else {
+      const double k_min = 2 * compat::pi / longest;
+      const double drag = settings.permeability_scale > 0 ? 1.0 / (2 * settings.permeability_scale * k_min) : 0.0;
+      c_pseudo_ = std::min(nu * (0.5 * k_min + drag), rule.cfl * rule.h / rule.viscous_dt);
+    }
     c_pseudo_ = std::min(c_pseudo_, sc.c);
     q_per_rho_ = sc.c * sc.c / (c_pseudo_ * sc.rho0);
     rate_scale_ = c_pseudo_ / sc.rho0;
     // The pseudo step: the marching's viscous and acoustic limits at c'.
-    const TimeStepRule rule = solver.time_step_rule();
     tau_ = std::min(rule.viscous_dt, rule.cfl * rule.h / c_pseudo_);
     const std::size_t n = static_cast<std::size_t>(solver.particles().n) * (D + 1);
     x_ = StateVector<memory_space>("poresph::steady_x", n);

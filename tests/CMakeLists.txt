@@ -181,7 +181,13 @@ set_tests_properties(${POREPH_BACKEND}.cli.sound_speed_auto PROPERTIES
 # Real media (tests/cli/real_media.py): image readers against grains and
 # presets, malformed files, supercells, tensor symmetry, channel and laminate
 # images against their exact k, percolation and the throat check.
-foreach(media readers malformed supercell symmetry exact percolation)
+# The random packings against Kozeny-Carman (about 2.5 min) run in the OpenMP
+# build only.
+set(_media readers malformed supercell symmetry exact percolation)
+if(POREPH_BACKEND STREQUAL "OpenMP")
+  list(APPEND _media packing)
+endif()
+foreach(media ${_media})
   add_test(NAME ${POREPH_BACKEND}.media.${media}
            COMMAND /usr/bin/python3 ${CLI_DIR}/real_media.py ${POREPH_EXE} ${RUNS}/media_${media} ${media})
 endforeach()

@@ -4,13 +4,15 @@ cell, for poresph's geometry.grains, and the same packing as a segmented
 voxel image.
 
     random_pack.py --grains N --porosity P [--dim 3] [--diameter D] [--spread S]
-                   [--seed K] --csv pack.csv [--image pack.raw --voxels N]
+                   [--seed K] [--iterations I] --csv pack.csv [--image pack.raw --voxels N]
 
 Diameters are uniform in D (1 +- S). The cell side follows from the porosity
 the grains would give without overlap; the grains are placed at random and
 pushed apart (a force-biased relaxation with the radii growing to their
 targets) until the largest overlap is below 1 % of the mean diameter or the
-iteration limit. The overlap that remains is printed: poresph counts it once.
+iteration limit (--iterations 0: overlapping grains placed at random, whose
+porosity is then above P). The overlap that remains is printed: poresph
+counts it once.
 The image (uint8, x fastest, 1 = solid, as image.solid_labels = [1]) holds
 the voxels whose centre lies inside a grain.
 """
@@ -48,6 +50,7 @@ def main():
     ap.add_argument("--diameter", type=float, default=1e-3, help="mean diameter [m]")
     ap.add_argument("--spread", type=float, default=0.25, help="relative half-width of the diameters")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--iterations", type=int, default=4000, help="relaxation iterations (0: none)")
     ap.add_argument("--csv", required=True)
     ap.add_argument("--image", help="also write the packing as a raw uint8 image")
     ap.add_argument("--voxels", type=int, default=64, help="image voxels along each side")
@@ -57,7 +60,9 @@ def main():
     measure = np.pi / 6 * diam**3 if a.dim == 3 else np.pi / 4 * diam**2
     side = (measure.sum() / (1 - a.porosity)) ** (1 / a.dim)
     box = np.full(a.dim, side)
-    centres, worst, its = relax(rng.random((a.grains, a.dim)) * box, diam / 2, box)
+    centres, worst, its = rng.random((a.grains, a.dim)) * box, 0.0, 0
+    if a.iterations > 0:
+        centres, worst, its = relax(centres, diam / 2, box, a.iterations)
     with open(a.csv, "w") as f:
         f.write("# " + ("x,y,z" if a.dim == 3 else "x,y") + ",diameter [m]; periodic cell side %.10g m\n" % side)
         for c, d in zip(centres, diam):

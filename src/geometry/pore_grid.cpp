@@ -413,11 +413,12 @@ double kozeny_carman(double porosity, double specific_surface) {
 }
 
 double memory_estimate(const GeometryReport& r, const Scene& s) {
-  // perf/ harness: 577 B per particle (3D, neighbour list included); the
-  // steady solver keeps 2 m + 4 vectors of D + 1 values per fluid particle.
-  const double per_particle = s.dim == 3 ? 577.0 : 300.0;
+  // The perf/ harness's solver memory per particle (neighbour list
+  // included): 242 B (2D), 577 B (3D); the steady solver keeps 2 m + 4
+  // vectors of D + 1 values per particle.
+  const double per_particle = s.dim == 3 ? 577.0 : 242.0;
   const double steady = s.solver == SolverKind::Steady ? (2.0 * s.anderson_depth + 4) * (s.dim + 1) * 8.0 : 0.0;
-  return per_particle * double(r.fluid + r.solid_particles) + steady * double(r.fluid);
+  return (per_particle + steady) * double(r.fluid + r.solid_particles);
 }
 
 double available_memory() {

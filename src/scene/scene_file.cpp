@@ -328,13 +328,6 @@ std::string beside(const std::string& scene_file, const std::string& file) {
 // boundary treatment along the forcing, and sets the cell and the spacing.
 void read_image_table(Scene& s, Reader& r, const toml::table& t) {
   auto get = [&](const char* key) { return r.find(t, key, std::string("image.") + key); };
-  auto positive_integer = [&](const char* key, long fallback) {
-    const auto* n = get(key);
-    if (!n) return fallback;
-    const long v = r.integer(n, std::string("image.") + key);
-    if (v < 1) r.error(std::string("image.") + key, "expected a positive integer, got " + std::to_string(v));
-    return v;
-  };
   auto integer_array = [&](const char* key, long lowest) {
     return r.integers(get(key), std::string("image.") + key, s.dim, lowest);
   };
@@ -372,7 +365,10 @@ void read_image_table(Scene& s, Reader& r, const toml::table& t) {
       src.bytes = r.choice(n, "image.data_type", std::map<std::string, int>{{"uint8", 1}, {"uint16", 2}});
     if (const auto* n = get("byte_order"))
       src.big_endian = r.choice(n, "image.byte_order", std::map<std::string, bool>{{"little", false}, {"big", true}});
-    src.header_bytes = get("header_bytes") ? positive_integer("header_bytes", 0) : 0;
+    if (const auto* n = get("header_bytes")) {
+      src.header_bytes = r.integer(n, "image.header_bytes");
+      if (src.header_bytes < 0) r.error("image.header_bytes", "expected a value >= 0");
+    }
   }
   src.x_fastest = src.format != ImageFormat::Hdf5;
   if (const auto* n = get("axis_order"))
@@ -396,7 +392,11 @@ void read_image_table(Scene& s, Reader& r, const toml::table& t) {
   if (!voxel) r.error("image.voxel_size", "missing (the side of one voxel in m)");
   const double voxel_size = r.number(voxel, "image.voxel_size");
   if (!(voxel_size > 0)) r.error("image.voxel_size", "expected a positive value");
-  const long f = positive_integer("coarsen", 1);
+  long f = 1;
+  if (const auto* n = get("coarsen")) {
+    f = r.integer(n, "image.coarsen");
+    if (f < 1) r.error("image.coarsen", "expected a positive integer, got " + std::to_string(f));
+  }
   enum { Periodic, Mirror, Closed };
   const int flow = get("flow_boundary") ? r.choice(get("flow_boundary"), "image.flow_boundary",
                                                    std::map<std::string, int>{{"periodic", Periodic}, {"mirror", Mirror}})

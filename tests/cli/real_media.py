@@ -4,7 +4,8 @@ permeability tensor, run through the real executable.
 
     real_media.py POREPH_EXE WORKDIR TEST
 
-TEST is one of: readers, malformed, supercell, symmetry, exact, percolation.
+TEST is one of: readers, malformed, supercell, symmetry, exact, percolation,
+packing.
 Each prints the numbers it compares and exits non-zero on a failure.
 """
 import json
@@ -381,8 +382,28 @@ body_force = [0.0, -9.8]
     check("warning: the gap between grains 0 and 1 is 0.6 spacings" in out, "throat of 0.15 mm at 0.25 mm warned")
 
 
+# At 8 particles per mean diameter the narrowest throats hold 2-6 spacings
+# and k lies above Kozeny-Carman (1.96 and 1.55 measured; converged in
+# resolution about 1.0 at porosity 0.4, docs/geometry.md): the band is a
+# sanity check, not an exact reference.
+KC_BAND = 2.5
+
+
+def packing():
+    # Random packings of 300 polydisperse spheres (cases/pack-3d-*.toml).
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
+    for porosity in ("0.4", "0.6"):
+        out = os.path.join(WORK, "runs", "pack" + porosity)
+        p = run(["run", os.path.join(here, f"pack-3d-{porosity}.toml"), "-o", out, "--overwrite", "-q"])
+        r = json.load(open(os.path.join(out, "result.json")))
+        k, kc = r["permeability"]["k_darcy_m2"], r["permeability"]["kozeny_carman_m2"]
+        print(f"porosity {porosity}: k = {k:.4e} m^2, Kozeny-Carman {kc:.4e} m^2, k / k_KC = {k / kc:.3f}, "
+              f"{r['wall_time_s']:.1f} s")
+        check(0.5 < k / kc < KC_BAND, f"porosity {porosity}: k / k_KC = {k / kc:.2f} within (0.5, {KC_BAND})")
+
+
 {"readers": readers, "malformed": malformed, "supercell": supercell, "symmetry": symmetry, "exact": exact,
- "percolation": percolation}[TEST]()
+ "percolation": percolation, "packing": packing}[TEST]()
 if failures:
     print(f"{len(failures)} failure(s)")
     sys.exit(1)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Images at scale: a random sphere pack written as an N^3 raw image (spheres
-# of 12 voxels, overlapping, porosity about 0.3), then `poresph check` (set-up,
+# of 12 +- 3 voxels, overlapping, porosity about 0.3), then `poresph check` (set-up,
 # particles, memory estimate) and a short marching run (wall time per step,
 # peak memory). Usage: perf/image_scale.sh POREPH_EXE [N ...] (default 128 256).
 # Run nothing else meanwhile: two jobs on two cores distort the timings.
@@ -15,9 +15,11 @@ printf "%6s %12s %12s %10s %10s %12s %12s %10s\n" N lattice particles "set-up s"
 for n in ${sizes[@]}; do
   voxel=0.00001  # 10 um
   side=$(python3 -c "print($n * $voxel)")
-  # Overlapping spheres of 12 voxels: grains for porosity 0.3 with overlaps (exp(-phi_solid_nominal)).
-  grains=$(python3 -c "import math; print(int(-math.log(0.3) * $n**3 / (math.pi / 6 * 12**3)))")
-  /usr/bin/python3 "$here/tools/random_pack.py" --grains "$grains" --porosity 0.01 --iterations 0 \
+  # Overlapping spheres of 12 +- 3 voxels placed at random (a Boolean model:
+  # porosity exp(-n V)); the count gives a porosity near 0.3.
+  # The mean volume of the diameters 12 (1 + u), u uniform in +-1/4, is 1.0625 that of 12.
+  grains=$(python3 -c "import math; print(int(-math.log(0.3) * $n**3 / (1.0625 * math.pi / 6 * 12**3)))")
+  /usr/bin/python3 "$here/tools/random_pack.py" --grains "$grains" --side "$side" --iterations 0 \
     --diameter $(python3 -c "print(12 * $voxel)") --csv "$work/pack$n.csv" --image "$work/pack$n.raw" --voxels "$n" >/dev/null
   cat > "$work/image$n.toml" <<TOML
 [scene]

@@ -3,11 +3,11 @@
 cell, for poresph's geometry.grains, and the same packing as a segmented
 voxel image.
 
-    random_pack.py --grains N --porosity P [--dim 3] [--diameter D] [--spread S]
+    random_pack.py --grains N (--porosity P | --side L) [--dim 3] [--diameter D] [--spread S]
                    [--seed K] [--iterations I] --csv pack.csv [--image pack.raw --voxels N]
 
-Diameters are uniform in D (1 +- S). The cell side follows from the porosity
-the grains would give without overlap; the grains are placed at random and
+Diameters are uniform in D (1 +- S). The cell side is L, or follows from the
+porosity P the grains would give without overlap; the grains are placed at random and
 pushed apart (a force-biased relaxation with the radii growing to their
 targets) until the largest overlap is below 1 % of the mean diameter or the
 iteration limit (--iterations 0: overlapping grains placed at random, whose
@@ -45,7 +45,9 @@ def relax(centres, radii, box, iterations=4000, tolerance=0.01):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--grains", type=int, required=True)
-    ap.add_argument("--porosity", type=float, required=True)
+    size = ap.add_mutually_exclusive_group(required=True)
+    size.add_argument("--porosity", type=float, help="porosity without overlaps: sets the cell side")
+    size.add_argument("--side", type=float, help="cell side [m]")
     ap.add_argument("--dim", type=int, default=3, choices=(2, 3))
     ap.add_argument("--diameter", type=float, default=1e-3, help="mean diameter [m]")
     ap.add_argument("--spread", type=float, default=0.25, help="relative half-width of the diameters")
@@ -58,7 +60,7 @@ def main():
     rng = np.random.default_rng(a.seed)
     diam = a.diameter * (1 + a.spread * (2 * rng.random(a.grains) - 1))
     measure = np.pi / 6 * diam**3 if a.dim == 3 else np.pi / 4 * diam**2
-    side = (measure.sum() / (1 - a.porosity)) ** (1 / a.dim)
+    side = a.side if a.side else (measure.sum() / (1 - a.porosity)) ** (1 / a.dim)
     box = np.full(a.dim, side)
     centres, worst, its = rng.random((a.grains, a.dim)) * box, 0.0, 0
     if a.iterations > 0:

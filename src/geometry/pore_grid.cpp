@@ -413,10 +413,11 @@ double kozeny_carman(double porosity, double specific_surface) {
 }
 
 double memory_estimate(const GeometryReport& r, const Scene& s) {
-  // The perf/ harness's solver memory per particle (neighbour list
-  // included): 242 B (2D), 577 B (3D); the steady solver keeps 2 m + 4
-  // vectors of D + 1 values per particle.
-  const double per_particle = s.dim == 3 ? 577.0 : 242.0;
+  // Peak resident memory per particle of a marching run, host copies and
+  // neighbour list included: 750 B in 3D (perf/image_scale.sh: 749 and 724
+  // at 128^3 and 256^3), scaled from the harness's 577 B for 242 B in 2D;
+  // the steady solver adds 2 m + 4 vectors of D + 1 values per particle.
+  const double per_particle = s.dim == 3 ? 750.0 : 315.0;
   const double steady = s.solver == SolverKind::Steady ? (2.0 * s.anderson_depth + 4) * (s.dim + 1) * 8.0 : 0.0;
   return (per_particle + steady) * double(r.fluid + r.solid_particles);
 }

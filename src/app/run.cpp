@@ -153,10 +153,13 @@ Geometry checked_geometry(const Scene& s, bool print) {
   Geometry geometry = build_geometry(s, kernel_support(s));
   const GeometryReport& r = geometry.report;
   if (print)
-    for (const auto& line : describe(r, s)) std::printf("%s%s\n", line.rfind("warning:", 0) == 0 ? "" : "  ", line.c_str());
+    for (const auto& line : describe(r, s))
+      std::printf("%s%s\n", line.rfind("warning:", 0) == 0 ? "" : "  ", line.c_str());
   if (!r.percolates)
-    throw NoPercolation(s.origin + ": key 'forcing.body_force': no fluid path connects the cell to its periodic image "
-                     "along " + std::string(1, "xyz"[r.axis]) + ": k = 0 along that axis, nothing to run");
+    throw NoPercolation(s.origin +
+                        ": key 'forcing.body_force': no fluid path connects the cell to its periodic image "
+                        "along " +
+                        std::string(1, "xyz"[r.axis]) + ": k = 0 along that axis, nothing to run");
   const double need = memory_estimate(r, s), have = available_memory();
   if (have > 0 && need > have) {
     std::ostringstream msg;
@@ -185,8 +188,8 @@ struct SteadyReport {
 // error of U_s), one time-series row per iteration; leaves the solution,
 // with its forces evaluated, in the solver's particles.
 template <int D, class Kernel>
-SteadyReport solve_steady(Solver<D, Kernel>& solver, const Scene& s, const GeometryReport& geometry,
-                          CsvWriter& series, const Vec<D>& along, bool progress, Clock::time_point wall_start) {
+SteadyReport solve_steady(Solver<D, Kernel>& solver, const Scene& s, const GeometryReport& geometry, CsvWriter& series,
+                          const Vec<D>& along, bool progress, Clock::time_point wall_start) {
   SteadySolver<D, Kernel> steady(solver, {s.anderson_depth, s.pseudo_steps, s.pseudo_sound_speed,
                                           kozeny_carman(geometry.porosity, geometry.specific_surface)});
   SteadyReport r;
@@ -468,8 +471,9 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   if (s.image) j << ", \"image_points\": [" << s.image->n[0] << ", " << s.image->n[1] << ", " << s.image->n[2] << "]";
   j << "\n  },\n"
     << "  \"particles\": {\"fluid\": " << solver.fluid_count() << ", \"solid\": " << solver.solid_count()
-    << ", \"solid_points_left_out\": " << geo.solid - geo.solid_particles << "},\n  \"geometry\": {\"lattice_points\": "
-    << geo.points << ", \"porosity\": " << geo.porosity << ", \"porosity_given\": " << json_number(geo.porosity_given >= 0 ? geo.porosity_given : NAN)
+    << ", \"solid_points_left_out\": " << geo.solid - geo.solid_particles
+    << "},\n  \"geometry\": {\"lattice_points\": " << geo.points << ", \"porosity\": " << geo.porosity
+    << ", \"porosity_given\": " << json_number(geo.porosity_given >= 0 ? geo.porosity_given : NAN)
     << ", \"sealed_points\": " << geo.sealed << ", \"narrowest_throat_spacings\": " << json_number(geo.throat)
     << ", \"specific_surface_per_m\": " << geo.specific_surface << ", \"grains\": " << geo.grains
     << ", \"mean_diameter_m\": " << geo.mean_diameter << ", \"sauter_diameter_m\": " << geo.sauter_diameter

@@ -24,11 +24,11 @@ struct RunResult {
   double wall_time = 0.0;       // [s], set-up included
   double loop_time = 0.0;       // [s], the time-stepping loop alone
   int particles = 0, fluid = 0;
-  double body_force = 0.0;          // |F_b| [m/s^2]
-  double superficial = 0.0;         // U_s along F_b [m/s] (steady estimate when stopped at steady state)
+  double body_force = 0.0;   // |F_b| [m/s^2]
+  double superficial = 0.0;  // U_s along F_b [m/s] (steady estimate when stopped at steady state)
   std::array<double, 3> superficial_vector{0, 0, 0};  // U_s at the end [m/s]
-  double interstitial = 0.0;        // mean fluid velocity along F_b [m/s]
-  double kinetic_energy = 0.0;      // of the fluid at the end [J]
+  double interstitial = 0.0;                          // mean fluid velocity along F_b [m/s]
+  double kinetic_energy = 0.0;                        // of the fluid at the end [J]
   double reynolds = 0.0;            // rho |u| D / mu with the interstitial velocity and grain diameter
   double k = 0.0;                   // mu U_s / (rho0 |F_b|) [m^2]
   double reference = 0.0;           // exact k at this solid fraction [m^2] (0: none)

@@ -187,8 +187,8 @@ int permeability_tensor(const std::string& file, const std::vector<std::string>&
     std::printf("  %s: U_s along it %.6g m/s, %ld force evaluations, %.1f s, tortuosity %.4g\n", axis.c_str(),
                 last.superficial_vector[j], last.force_evaluations, last.wall_time, last.tortuosity);
     run.update({{"percolates", true},
-                {"superficial_velocity_m_per_s", std::vector<double>(last.superficial_vector.begin(),
-                                                                     last.superficial_vector.begin() + D)},
+                {"superficial_velocity_m_per_s",
+                 std::vector<double>(last.superficial_vector.begin(), last.superficial_vector.begin() + D)},
                 {"tortuosity", last.tortuosity},
                 {"force_evaluations", last.force_evaluations},
                 {"wall_time_s", last.wall_time}});
@@ -214,9 +214,10 @@ int permeability_tensor(const std::string& file, const std::vector<std::string>&
   std::printf("  asymmetry max |k_ij - k_ji| / |k| = %.2e (|k|: Frobenius norm)\n", asymmetry);
   const double k_mean = sym.trace() / D;
   const double k_kc = kozeny_carman(last.porosity, last.specific_surface);
-  std::printf("  porosity %.6g, specific surface %.6g 1/m, mean principal k %.6g m^2; Kozeny-Carman %.6g m^2 "
-              "(k / k_KC %.3g)",
-              last.porosity, last.specific_surface, k_mean, k_kc, k_kc > 0 ? k_mean / k_kc : 0.0);
+  std::printf(
+      "  porosity %.6g, specific surface %.6g 1/m, mean principal k %.6g m^2; Kozeny-Carman %.6g m^2 "
+      "(k / k_KC %.3g)",
+      last.porosity, last.specific_surface, k_mean, k_kc, k_kc > 0 ? k_mean / k_kc : 0.0);
   if (last.sauter_diameter > 0)
     std::printf("; k / d^2 %.4g with the Sauter diameter %.6g m", k_mean / std::pow(last.sauter_diameter, 2),
                 last.sauter_diameter);

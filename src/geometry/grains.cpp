@@ -36,8 +36,8 @@ std::vector<Grain> read_grain_file(const std::string& path, int dim) {
     header_allowed = false;
     const std::string where = path + ":" + std::to_string(number) + ": ";
     if (words || static_cast<int>(values.size()) != dim + 1)
-      throw GrainError(where + "expected " + std::to_string(dim + 1) + " numbers (" +
-                       (dim == 3 ? "x, y, z" : "x, y") + ", diameter in m), got '" + line + "'");
+      throw GrainError(where + "expected " + std::to_string(dim + 1) + " numbers (" + (dim == 3 ? "x, y, z" : "x, y") +
+                       ", diameter in m), got '" + line + "'");
     Grain g;
     for (int d = 0; d < dim; ++d) g.centre[d] = values[d];
     g.diameter = values[dim];

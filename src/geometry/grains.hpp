@@ -29,7 +29,7 @@ std::vector<Grain> read_grain_file(const std::string& path, int dim);
 struct LatticePreset {
   std::string name;  // square, hexagonal (2D); sc, bcc, fcc (3D)
   int dim = 3;
-  int per_cell = 1;  // grains per unit cell
+  int per_cell = 1;                           // grains per unit cell
   std::array<double, 3> cell_shape{1, 1, 1};  // unit-cell sides over the lattice constant
   std::vector<std::array<double, 3>> sites;   // grain centres in units of the unit-cell sides
 };

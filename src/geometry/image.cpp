@@ -184,8 +184,8 @@ VoxelImage crop(const VoxelImage& image, const std::array<int, 3>& origin, const
   for (int k = 0; k < out.n[2]; ++k)
     for (int j = 0; j < out.n[1]; ++j)
       for (int a = 0; a < out.n[0]; ++a, ++i)
-        out.solid[i] = image.solid[(a + origin[0]) + long(image.n[0]) * ((j + origin[1]) +
-                                                                         long(image.n[1]) * (k + origin[2]))];
+        out.solid[i] =
+            image.solid[(a + origin[0]) + long(image.n[0]) * ((j + origin[1]) + long(image.n[1]) * (k + origin[2]))];
   return out;
 }
 

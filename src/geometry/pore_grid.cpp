@@ -67,9 +67,8 @@ double volume_matched_radius(const PoreGrid& g, const std::array<double, 3>& box
     if (r2 < reach * reach) d2.push_back(r2);
   });
   std::sort(d2.begin(), d2.end());
-  const double target =
-      (g.dim == 3 ? 4.0 / 3.0 * M_PI * std::pow(ball.radius, 3) : M_PI * ball.radius * ball.radius) /
-      std::pow(g.dx, g.dim);
+  const double target = (g.dim == 3 ? 4.0 / 3.0 * M_PI * std::pow(ball.radius, 3) : M_PI * ball.radius * ball.radius) /
+                        std::pow(g.dx, g.dim);
   double best_cut = 0.0, best_miss = target;
   for (std::size_t i = 0; i < d2.size(); ++i) {
     const bool shell_end = i + 1 == d2.size() || d2[i + 1] > d2[i] * (1 + 1e-9) + 1e-30;
@@ -332,8 +331,8 @@ void measure_grains(const Scene& s, GeometryReport& r) {
               surface -= 2 * M_PI * r1 * r1 * (1 - c1) + 2 * M_PI * r2 * r2 * (1 - c2);
             } else {
               volume -= r1 * r1 * std::acos(c1) + r2 * r2 * std::acos(c2) -
-                        0.5 * std::sqrt(std::max(0.0, (-dist + r1 + r2) * (dist + r1 - r2) * (dist - r1 + r2) *
-                                                          (dist + r1 + r2)));
+                        0.5 * std::sqrt(std::max(
+                                  0.0, (-dist + r1 + r2) * (dist + r1 - r2) * (dist - r1 + r2) * (dist + r1 + r2)));
               surface -= 2 * r1 * std::acos(c1) + 2 * r2 * std::acos(c2);
             }
           }
@@ -464,8 +463,8 @@ std::vector<std::string> describe(const GeometryReport& r, const Scene& s) {
       add("percolation: no fluid path connects the cell to its periodic image along the forcing (%c): k = 0 there",
           axis);
     } else {
-      add("percolation along %c: %ld fluid points (%.6g %s) cut off from the percolating pore space, made solid",
-          axis, r.sealed, r.sealed * voxel, unit);
+      add("percolation along %c: %ld fluid points (%.6g %s) cut off from the percolating pore space, made solid", axis,
+          r.sealed, r.sealed * voxel, unit);
       if (std::isfinite(r.throat)) {
         add("narrowest throat along %c: %.3g spacings (%.3g m)", axis, r.throat, r.throat * s.dx);
         if (r.throat < minimum_throat)

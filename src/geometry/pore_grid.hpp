@@ -37,8 +37,8 @@ struct GeometryReport {
   // spacings: 2 r - 1 for the radius r [spacings] of the largest ball (centred
   // on fluid points, reaching no solid point) that passes through it.
   double throat = std::numeric_limits<double>::infinity();
-  double porosity_given = -1;  // grains: 1 - their volume (pairwise overlaps once) / cell; image: pore voxels; -1: n/a
-  double porosity = 0;         // fluid points / points
+  double porosity_given = -1;   // grains: 1 - their volume (pairwise overlaps once) / cell; image: pore voxels; -1: n/a
+  double porosity = 0;          // fluid points / points
   double specific_surface = 0;  // solid-fluid surface per cell volume [1/m]
   // Grain lists: count, mean and Sauter (sum d^3 / sum d^2) diameters [m], the
   // narrowest gap between two grains' surfaces [m] and the pair.

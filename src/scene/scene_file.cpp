@@ -45,7 +45,8 @@ const std::vector<Key>& schema() {
       {"geometry.grain_diameter", "number", "m", "required (lattice)", "Grain diameter of geometry.lattice."},
       {"geometry.solid_fraction", "number", "", "", "geometry.lattice: the solid fraction that sets the lattice."},
       {"geometry.lattice_constant", "number", "m", "",
-       "Instead of geometry.solid_fraction: the unit-cell side (hexagonal: the grain spacing; the cell is a x a sqrt 3)."},
+       "Instead of geometry.solid_fraction: the unit-cell side (hexagonal: the grain spacing; the cell is a x a sqrt "
+       "3)."},
       {"geometry.cells", "array of integers", "", "1 per axis", "geometry.lattice: unit cells along each axis."},
       {"image.file", "string", "", "",
        "A segmented image (relative to the scene file) that is the cell: one lattice point per voxel (after "
@@ -55,7 +56,8 @@ const std::vector<Key>& schema() {
       {"image.voxel_size", "number", "m", "required (image)", "Side of one voxel of the file."},
       {"image.solid_labels", "array of integers", "", "required (or pore_labels)",
        "Labels of the solid voxels; every other label is pore. PoreSpy and LBPM store solid as 0, PuMA as 1."},
-      {"image.pore_labels", "array of integers", "", "", "Instead of solid_labels: the pore labels; every other is solid."},
+      {"image.pore_labels", "array of integers", "", "",
+       "Instead of solid_labels: the pore labels; every other is solid."},
       {"image.size", "array of integers", "", "required (raw)", "raw: voxels along x, y[, z]."},
       {"image.data_type", "string", "", "uint8", "raw: uint8 or uint16."},
       {"image.byte_order", "string", "", "little", "raw, uint16: little or big (endian)."},
@@ -123,7 +125,8 @@ const std::vector<Key>& schema() {
       {"numerics.pseudo_steps", "integer", "", "1", "Steady solver: pseudo-time steps per fixed-point map."},
       {"numerics.pseudo_sound_speed", "number", "m/s", "nu (pi / L + L / (4 pi K))",
        "Steady solver: sound speed c' of the pseudo-time iteration (changes no steady equation); the default, with L "
-       "the longest cell side and K the Kozeny-Carman estimate, overdamps every pressure mode (docs/steady-solver.md)."},
+       "the longest cell side and K the Kozeny-Carman estimate, overdamps every pressure mode "
+       "(docs/steady-solver.md)."},
       {"run.solver", "string", "", "march",
        "march (integrate in time to end_time or steady state) or steady (fixed particles only: solve for the steady "
        "state directly, by Anderson-accelerated pseudo-time steps; docs/steady-solver.md)."},
@@ -343,10 +346,9 @@ void read_image_table(Scene& s, Reader& r, const toml::table& t) {
   if (const auto* f = get("format")) {
     src.format = r.choice(f, "image.format", formats);
   } else {
-    const std::map<std::string, ImageFormat> by_ext{{"raw", ImageFormat::Raw}, {"bin", ImageFormat::Raw},
-                                                    {"dat", ImageFormat::Raw}, {"tif", ImageFormat::Tiff},
-                                                    {"tiff", ImageFormat::Tiff}, {"h5", ImageFormat::Hdf5},
-                                                    {"hdf5", ImageFormat::Hdf5}};
+    const std::map<std::string, ImageFormat> by_ext{
+        {"raw", ImageFormat::Raw},   {"bin", ImageFormat::Raw}, {"dat", ImageFormat::Raw},  {"tif", ImageFormat::Tiff},
+        {"tiff", ImageFormat::Tiff}, {"h5", ImageFormat::Hdf5}, {"hdf5", ImageFormat::Hdf5}};
     const auto it = by_ext.find(ext);
     if (it == by_ext.end()) r.error("image.format", "missing, and the extension '." + ext + "' does not name one");
     src.format = it->second;
@@ -372,9 +374,9 @@ void read_image_table(Scene& s, Reader& r, const toml::table& t) {
   }
   src.x_fastest = src.format != ImageFormat::Hdf5;
   if (const auto* n = get("axis_order"))
-    src.x_fastest = r.choice(n, "image.axis_order",
-                             std::map<std::string, bool>{{s.dim == 3 ? "xyz" : "xy", true},
-                                                         {s.dim == 3 ? "zyx" : "yx", false}});
+    src.x_fastest =
+        r.choice(n, "image.axis_order",
+                 std::map<std::string, bool>{{s.dim == 3 ? "xyz" : "xy", true}, {s.dim == 3 ? "zyx" : "yx", false}});
   if (const auto* n = get("dataset")) src.dataset = r.string(n, "image.dataset");
   const auto* solid = get("solid_labels");
   const auto* pore = get("pore_labels");
@@ -398,12 +400,14 @@ void read_image_table(Scene& s, Reader& r, const toml::table& t) {
     if (f < 1) r.error("image.coarsen", "expected a positive integer, got " + std::to_string(f));
   }
   enum { Periodic, Mirror, Closed };
-  const int flow = get("flow_boundary") ? r.choice(get("flow_boundary"), "image.flow_boundary",
-                                                   std::map<std::string, int>{{"periodic", Periodic}, {"mirror", Mirror}})
-                                        : Periodic;
-  const int side = get("side_boundary") ? r.choice(get("side_boundary"), "image.side_boundary",
-                                                   std::map<std::string, int>{{"periodic", Periodic}, {"closed", Closed}})
-                                        : Periodic;
+  const int flow = get("flow_boundary")
+                       ? r.choice(get("flow_boundary"), "image.flow_boundary",
+                                  std::map<std::string, int>{{"periodic", Periodic}, {"mirror", Mirror}})
+                       : Periodic;
+  const int side = get("side_boundary")
+                       ? r.choice(get("side_boundary"), "image.side_boundary",
+                                  std::map<std::string, int>{{"periodic", Periodic}, {"closed", Closed}})
+                       : Periodic;
 
   VoxelImage image;
   std::string key = "image.file";
@@ -413,7 +417,8 @@ void read_image_table(Scene& s, Reader& r, const toml::table& t) {
     if (get("crop_origin") || get("crop_size")) {
       const std::array<int, 3> origin = get("crop_origin") ? integer_array("crop_origin", 0) : std::array<int, 3>{};
       std::array<int, 3> size = image.n;
-      if (get("crop_size")) size = integer_array("crop_size", 1);
+      if (get("crop_size"))
+        size = integer_array("crop_size", 1);
       else
         for (int d = 0; d < s.dim; ++d) size[d] -= origin[d];
       image = crop(image, origin, size);
@@ -517,8 +522,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     if (!fraction == !constant)
       r.error("geometry.solid_fraction", "give either geometry.solid_fraction or geometry.lattice_constant");
     if (fraction) try {
-        preset_constant =
-            lattice_constant_for(preset, preset_diameter, r.number(fraction, "geometry.solid_fraction"));
+        preset_constant = lattice_constant_for(preset, preset_diameter, r.number(fraction, "geometry.solid_fraction"));
       } catch (const GrainError& e) {
         r.error("geometry.solid_fraction", e.what());
       }
@@ -625,9 +629,11 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   } else if (per) {
     const long k = r.integer(per, "resolution.per_diameter");
     // Per diameter of the first [[grain]], the lattice's grains or the mean of the grain file.
-    const double diameter =
-        !grains.empty() ? grains[0].first.diameter : preset_name ? preset_diameter : file_mean_diameter;
-    if (diameter == 0) r.error("resolution.per_diameter", "needs a grain ([[grain]], geometry.lattice or geometry.grains)");
+    const double diameter = !grains.empty() ? grains[0].first.diameter
+                            : preset_name   ? preset_diameter
+                                            : file_mean_diameter;
+    if (diameter == 0)
+      r.error("resolution.per_diameter", "needs a grain ([[grain]], geometry.lattice or geometry.grains)");
     if (k < 2) r.error("resolution.per_diameter", "expected at least 2, got " + std::to_string(k));
     s.dx = diameter / k;
     // Round the cell to whole spacings when it was derived from a solid
@@ -660,8 +666,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       change *= exact / unit[d];
       s.box[d] = unit[d] * preset_cells[d];
     }
-    if (std::abs(change - 1) > 0.01)
-    {
+    if (std::abs(change - 1) > 0.01) {
       char msg[256];
       std::snprintf(msg, sizeof msg,
                     "a unit cell of whole spacings changes the solid fraction of the %s array by %+.2f %%; a spacing "

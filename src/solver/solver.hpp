@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "core/config.hpp"
-#include "neighbors/traversal.hpp"
-#include "neighbors/verlet_list.hpp"
 #include "geometry/lattice.hpp"
 #include "geometry/shapes.hpp"
+#include "neighbors/traversal.hpp"
+#include "neighbors/verlet_list.hpp"
 #include "solver/interactions.hpp"
 #include "solver/step_control.hpp"
 

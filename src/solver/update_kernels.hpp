@@ -4,8 +4,8 @@
 // which CUDA's extended lambdas forbid).
 #include "core/box.hpp"
 #include "core/particles.hpp"
-#include "physics/fluid.hpp"
 #include "geometry/shapes.hpp"
+#include "physics/fluid.hpp"
 #include "solver/step_control.hpp"
 
 namespace poresph {

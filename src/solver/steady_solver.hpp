@@ -191,7 +191,12 @@ class SteadySolver {
     if (na > 0) {
       Eigen::VectorXd b(na);
       for (int j = 0; j < na; ++j) b(j) = dot(s_.space(), Kokkos::subview(df_, j, Kokkos::ALL), f_);
-      const Eigen::VectorXd gamma = gram_.topLeftCorner(na, na).completeOrthogonalDecomposition().solve(b);
+      // A relative ridge of 1e-12 on the normal equations: without it the
+      // nearly dependent history of the 2D case at 48 per diameter
+      // stagnated (residual 2.6e-3 after 5000 iterations; 1347 with it).
+      Eigen::MatrixXd g = gram_.topLeftCorner(na, na);
+      g.diagonal().array() += 1e-12 * g.diagonal().maxCoeff();
+      const Eigen::VectorXd gamma = g.completeOrthogonalDecomposition().solve(b);
       for (int j = 0; j < na; ++j) c.gamma[j] = std::isfinite(gamma(j)) ? gamma(j) : 0.0;
     }
     Kokkos::parallel_for("poresph::anderson_update", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, x_.extent(0)),

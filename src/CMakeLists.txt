@@ -28,6 +28,6 @@ target_compile_options(poresph PRIVATE -Wall -Wextra)
 # by the host compiler alone, which toml++ needs.
 if(_backend STREQUAL "CUDA")
   set_source_files_properties(scene/scene_file.cpp io/output.cpp analysis/references.cpp analysis/steady_state.cpp
-                              geometry/grains.cpp geometry/image.cpp geometry/pore_grid.cpp
+                              geometry/grains.cpp geometry/image.cpp geometry/pore_grid.cpp app/workflows.cpp
                               PROPERTIES COMPILE_OPTIONS --host-only)
 endif()

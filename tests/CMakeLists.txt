@@ -178,12 +178,14 @@ add_test(NAME ${POREPH_BACKEND}.cli.sound_speed_auto
                  --set resolution.spacing=0.00025 -o ${RUNS}/sound_speed_auto --overwrite --quiet)
 set_tests_properties(${POREPH_BACKEND}.cli.sound_speed_auto PROPERTIES
                      PASS_REGULAR_EXPRESSION "sound speed auto: c = 11.71 m/s.*max density deviation [0-9.]+e-0[34]")
-# Real media (tests/cli/real_media.py): image readers against grains and
-# presets, malformed files, supercells, tensor symmetry, channel and laminate
-# images against their exact k, percolation and the throat check.
+# Real media (tests/cli/real_media.py): image readers (crop, coarsening)
+# against grains and presets, malformed files, supercells, tensor symmetry,
+# channel and laminate images against their exact k, percolation and the
+# throat check, mirrored and closed image boundaries, 10 000 grains and a
+# lattice too large for the machine.
 # The random packings against Kozeny-Carman (about 2.5 min) run in the OpenMP
 # build only.
-set(_media readers malformed supercell symmetry exact percolation)
+set(_media readers malformed supercell symmetry exact percolation boundaries scale)
 if(POREPH_BACKEND STREQUAL "OpenMP")
   list(APPEND _media packing)
 endif()

@@ -150,6 +150,17 @@ double max_speed(const SolverT& solver) {
 }  // namespace
 
 Geometry checked_geometry(const Scene& s, bool print) {
+  long points = 1;
+  for (int d = 0; d < s.dim; ++d) points *= std::lround(s.box[d] / s.dx);
+  const double have = available_memory();
+  if (have > 0 && geometry_memory(points) > have) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << s.origin << ": key '" << (s.image ? "image.coarsen" : "resolution.spacing") << "': the lattice of " << points
+        << " points needs about " << geometry_memory(points) / 1e9 << " GB to build, the machine has " << have / 1e9
+        << " GB available; coarsen the lattice";
+    throw SceneError(msg.str());
+  }
   Geometry geometry = build_geometry(s, kernel_support(s));
   const GeometryReport& r = geometry.report;
   if (print)
@@ -160,7 +171,7 @@ Geometry checked_geometry(const Scene& s, bool print) {
                         ": key 'forcing.body_force': no fluid path connects the cell to its periodic image "
                         "along " +
                         std::string(1, "xyz"[r.axis]) + ": k = 0 along that axis, nothing to run");
-  const double need = memory_estimate(r, s), have = available_memory();
+  const double need = memory_estimate(r, s);
   if (have > 0 && need > have) {
     std::ostringstream msg;
     msg.precision(3);

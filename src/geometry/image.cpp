@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <memory>
+#include <sstream>
 
 namespace poresph {
 
@@ -59,6 +60,62 @@ VoxelImage read_raw(const ImageSource& s) {
                                : std::uint16_t(raw[2 * i + 1] << 8 | raw[2 * i]);
   }
   return segment(s, s.size, labels, s.x_fastest);
+}
+
+// NRRD (teem.sourceforge.net/nrrd/format.html): a text header of
+// "field: value" lines ending in a blank line, then the voxels (or a
+// detached "data file"); raw encoding, unsigned 8- or 16-bit, first axis
+// fastest.
+VoxelImage read_nrrd(const ImageSource& s) {
+  std::ifstream in(s.file, std::ios::binary);
+  if (!in) fail(s, "cannot open the file");
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("NRRD", 0) != 0) fail(s, "not a NRRD file (no NRRD magic line)");
+  ImageSource raw = s;
+  raw.x_fastest = true;
+  std::string type, encoding = "raw", data_file;
+  int dimension = 0;
+  bool sizes = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) break;
+    if (line[0] == '#') continue;
+    const auto colon = line.find(": ");
+    if (colon == std::string::npos) continue;  // key:=value pairs
+    const std::string key = line.substr(0, colon), value = line.substr(colon + 2);
+    std::istringstream v(value);
+    if (key == "type") {
+      type = value;
+    } else if (key == "dimension") {
+      v >> dimension;
+    } else if (key == "sizes") {
+      for (int d = 0; d < 3 && v >> raw.size[d];) ++d;
+      sizes = true;
+    } else if (key == "encoding") {
+      encoding = value;
+    } else if (key == "endian") {
+      raw.big_endian = value == "big";
+    } else if (key == "data file" || key == "datafile") {
+      data_file = value;
+    }
+  }
+  if (dimension != s.dim || !sizes)
+    fail(s, "header gives dimension " + std::to_string(dimension) + ", the scene " + std::to_string(s.dim));
+  if (type == "uchar" || type == "unsigned char" || type == "uint8" || type == "uint8_t")
+    raw.bytes = 1;
+  else if (type == "ushort" || type == "unsigned short" || type == "uint16" || type == "uint16_t")
+    raw.bytes = 2;
+  else
+    fail(s, "type '" + type + "': expected unsigned 8- or 16-bit labels");
+  if (encoding != "raw") fail(s, "encoding '" + encoding + "': only raw is read");
+  if (data_file.empty()) {
+    raw.header_bytes = static_cast<long>(in.tellg());
+  } else {
+    const auto slash = s.file.find_last_of('/');
+    raw.file = data_file[0] == '/' || slash == std::string::npos ? data_file : s.file.substr(0, slash + 1) + data_file;
+    raw.header_bytes = 0;
+  }
+  return read_raw(raw);
 }
 
 void silent(const char*, const char*, va_list) {}
@@ -163,6 +220,8 @@ VoxelImage read_image(const ImageSource& source) {
   switch (source.format) {
     case ImageFormat::Raw:
       return read_raw(source);
+    case ImageFormat::Nrrd:
+      return read_nrrd(source);
     case ImageFormat::Tiff:
       return read_tiff(source);
     case ImageFormat::Hdf5:

@@ -1,5 +1,5 @@
 #pragma once
-// Segmented voxel images (raw binary, TIFF stacks, HDF5 datasets) read into a
+// Segmented voxel images (raw binary, NRRD, TIFF stacks, HDF5 datasets) read into a
 // solid/pore mask, with the crop, coarsening and boundary treatment a scene
 // asks for. Host only (no Kokkos). Axis convention: x is the fastest-varying
 // index of the mask, z the slowest (cases/README.md, "Images").
@@ -18,7 +18,7 @@ struct ImageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class ImageFormat { Raw, Tiff, Hdf5 };
+enum class ImageFormat { Raw, Nrrd, Tiff, Hdf5 };
 
 // How to read one image file and which labels are solid.
 struct ImageSource {

@@ -74,6 +74,10 @@ double kozeny_carman(double porosity, double specific_surface);
 // the steady solver's history.
 double memory_estimate(const GeometryReport& report, const Scene& scene);
 
+// Peak memory of build_geometry for a lattice of `points` [bytes]: the grid,
+// a distance map, the sort order and the union-find, 30 B per point.
+inline double geometry_memory(long points) { return 30.0 * double(points); }
+
 // Physical memory the machine has available [bytes] (0: unknown).
 double available_memory();
 

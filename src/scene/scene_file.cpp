@@ -52,7 +52,8 @@ const std::vector<Key>& schema() {
        "A segmented image (relative to the scene file) that is the cell: one lattice point per voxel (after "
        "image.coarsen). Replaces cell, resolution and grains."},
       {"image.format", "string", "", "from the extension",
-       "raw (.raw, .bin, .dat), tiff (.tif, .tiff: one page per z slice) or hdf5 (.h5, .hdf5)."},
+       "raw (.raw, .bin, .dat), nrrd (.nrrd, .nhdr: raw encoding, attached or detached data), tiff (.tif, .tiff: "
+       "one page per z slice) or hdf5 (.h5, .hdf5)."},
       {"image.voxel_size", "number", "m", "required (image)", "Side of one voxel of the file."},
       {"image.solid_labels", "array of integers", "", "required (or pore_labels)",
        "Labels of the solid voxels; every other label is pore. PoreSpy and LBPM store solid as 0, PuMA as 1."},
@@ -64,7 +65,7 @@ const std::vector<Key>& schema() {
       {"image.axis_order", "string", "", "xyz (raw), zyx (hdf5)",
        "raw and hdf5: the axes from fastest- to slowest-varying in the file: xyz (ImageJ, Avizo, LBPM raw files; "
        "a numpy array indexed [z, y, x]) or zyx (a numpy array indexed [x, y, z], as PoreSpy's, written by "
-       "tofile or h5py). tiff: x along a row, y down the rows, z the page."},
+       "tofile or h5py). tiff: x along a row, y down the rows, z the page; nrrd: its first axis is x."},
       {"image.header_bytes", "integer", "", "0", "raw: bytes to skip before the voxels."},
       {"image.dataset", "string", "", "the only dataset", "hdf5: path of the dataset."},
       {"image.crop_origin", "array of integers", "", "0 per axis", "First voxel of the sub-volume to use."},
@@ -342,13 +343,14 @@ void read_image_table(Scene& s, Reader& r, const toml::table& t) {
   src.file = beside(s.origin, name);
   const std::string ext = name.substr(name.find_last_of('.') + 1);
   const std::map<std::string, ImageFormat> formats{
-      {"raw", ImageFormat::Raw}, {"tiff", ImageFormat::Tiff}, {"hdf5", ImageFormat::Hdf5}};
+      {"raw", ImageFormat::Raw}, {"nrrd", ImageFormat::Nrrd}, {"tiff", ImageFormat::Tiff}, {"hdf5", ImageFormat::Hdf5}};
   if (const auto* f = get("format")) {
     src.format = r.choice(f, "image.format", formats);
   } else {
     const std::map<std::string, ImageFormat> by_ext{
-        {"raw", ImageFormat::Raw},   {"bin", ImageFormat::Raw}, {"dat", ImageFormat::Raw},  {"tif", ImageFormat::Tiff},
-        {"tiff", ImageFormat::Tiff}, {"h5", ImageFormat::Hdf5}, {"hdf5", ImageFormat::Hdf5}};
+        {"raw", ImageFormat::Raw},   {"bin", ImageFormat::Raw},   {"dat", ImageFormat::Raw},
+        {"nrrd", ImageFormat::Nrrd}, {"nhdr", ImageFormat::Nrrd}, {"tif", ImageFormat::Tiff},
+        {"tiff", ImageFormat::Tiff}, {"h5", ImageFormat::Hdf5},   {"hdf5", ImageFormat::Hdf5}};
     const auto it = by_ext.find(ext);
     if (it == by_ext.end()) r.error("image.format", "missing, and the extension '." + ext + "' does not name one");
     src.format = it->second;
@@ -359,6 +361,8 @@ void read_image_table(Scene& s, Reader& r, const toml::table& t) {
   if (src.format != ImageFormat::Hdf5 && get("dataset")) r.error("image.dataset", "applies to hdf5 files only");
   if (src.format == ImageFormat::Tiff && get("axis_order"))
     r.error("image.axis_order", "a TIFF stack is x along a row, y down the rows, z the page");
+  if (src.format == ImageFormat::Nrrd && get("axis_order"))
+    r.error("image.axis_order", "a NRRD file's first axis is x, the fastest");
   if (raw) {
     const auto* size = get("size");
     if (!size) r.error("image.size", "missing (voxels along each axis of the raw file)");

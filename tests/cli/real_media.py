@@ -5,7 +5,7 @@ permeability tensor, run through the real executable.
     real_media.py POREPH_EXE WORKDIR TEST
 
 TEST is one of: readers, malformed, supercell, symmetry, exact, percolation,
-packing.
+boundaries, scale, packing.
 Each prints the numbers it compares and exits non-zero on a failure.
 """
 import json
@@ -67,6 +67,22 @@ def tensor(scene, name, extra=()):
     return json.load(open(os.path.join(out, "tensor.json")))
 
 
+def cell_scene(name, size, solid, spacing, force="[0.0, 0.0, -9.8]"):
+    """A scene of a periodic cell `size` [m] holding `solid` (TOML tables)."""
+    return write(name, f"""[scene]
+dimension = {len(size)}
+[cell]
+size = {list(size)}
+{solid}
+[resolution]
+spacing = {spacing}
+[forcing]
+body_force = {force}
+{FIXED}[run]
+end_time = 1.0
+""")
+
+
 def sphere_image(n, diameter):
     """1 inside a sphere of `diameter` voxels centred in an n^3 cell, indexed [z, y, x]."""
     c = np.arange(n) + 0.5 - n / 2
@@ -74,12 +90,12 @@ def sphere_image(n, diameter):
     return (x * x + y * y + z * z < (diameter / 2) ** 2).astype(np.uint8)
 
 
-def image_scene(name, table, dim=3, force="[0.0, 0.0, -9.8]"):
+def image_scene(name, table, dim=3, force="[0.0, 0.0, -9.8]", voxel=0.0001):
     return write(name + ".toml", f"""[scene]
 dimension = {dim}
 [image]
 {table}
-voxel_size = 0.0001
+voxel_size = {voxel}
 [forcing]
 body_force = {force}
 {FIXED}[run]
@@ -93,6 +109,13 @@ def readers():
     im.tofile(os.path.join(WORK, "sc_xyz.raw"))  # x fastest
     (im.astype(">u2") * 7).transpose(2, 1, 0).copy().tofile(os.path.join(WORK, "sc_zyx_be.raw"))  # z fastest
     tifffile.imwrite(os.path.join(WORK, "sc.tif"), im * 255)
+    with open(os.path.join(WORK, "sc.nrrd"), "wb") as f:  # attached data, as Slicer writes it
+        f.write(f"NRRD0004\n# written by real_media.py\ntype: uint8\ndimension: 3\nsizes: {n} {n} {n}\n"
+                "encoding: raw\n\n".encode() + im.tobytes())
+    with open(os.path.join(WORK, "sc.nhdr"), "w") as f:  # detached data, big-endian uint16
+        f.write(f"NRRD0004\ntype: unsigned short\ndimension: 3\nsizes: {n} {n} {n}\nendian: big\n"
+                "encoding: raw\ndata file: sc_be16.raw\n\n")
+    im.astype(">u2").tofile(os.path.join(WORK, "sc_be16.raw"))
     with h5py.File(os.path.join(WORK, "sc.h5"), "w") as f:
         f["image"] = im.transpose(2, 1, 0)  # indexed [x, y, z], as PoreSpy's arrays
     scenes = {
@@ -101,6 +124,8 @@ def readers():
             "raw16", f'file = "sc_zyx_be.raw"\nsize = [{n}, {n}, {n}]\ndata_type = "uint16"\n'
             'byte_order = "big"\naxis_order = "zyx"\npore_labels = [0]'),
         "tiff stack": image_scene("tif", 'file = "sc.tif"\nsolid_labels = [255]'),
+        "nrrd attached uint8": image_scene("nrrd", 'file = "sc.nrrd"\nsolid_labels = [1]'),
+        "nhdr detached uint16 big": image_scene("nhdr", 'file = "sc.nhdr"\nsolid_labels = [1]'),
         "hdf5 [x, y, z]": image_scene("h5", 'file = "sc.h5"\nsolid_labels = [1]'),
     }
     L, d = n * 0.0001, diameter * 0.0001
@@ -141,6 +166,18 @@ spacing = 0.0001
 body_force = [0.0, 0.0, -9.8]
 {FIXED}grain_volume = "inside"
 """)
+    # The same sphere inside a larger image (cropped back), and doubled in
+    # every direction (coarsened back by 2).
+    big = np.full((n + 5, n + 4, n + 3), 1, np.uint8)
+    big[2:2 + n, 3:3 + n, 1:1 + n] = im
+    big.tofile(os.path.join(WORK, "sc_big.raw"))
+    scenes["raw cropped"] = image_scene(
+        "crop", f'file = "sc_big.raw"\nsize = [{n + 3}, {n + 4}, {n + 5}]\nsolid_labels = [1]\n'
+        f'crop_origin = [1, 3, 2]\ncrop_size = [{n}, {n}, {n}]')
+    im.repeat(2, 0).repeat(2, 1).repeat(2, 2).tofile(os.path.join(WORK, "sc_fine.raw"))
+    scenes["raw coarsened by 2"] = image_scene(
+        "coarse", f'file = "sc_fine.raw"\nsize = [{2 * n}, {2 * n}, {2 * n}]\nsolid_labels = [1]\ncoarsen = 2',
+        voxel=0.00005)
     results = {name: march(path, name.replace(" ", "_").replace("[", "").replace("]", "")) for name, path in
                scenes.items()}
     # A random, non-cubic image catches a swapped axis or dimension.
@@ -182,6 +219,8 @@ def malformed():
     good.tofile(os.path.join(WORK, "short.raw"))
     open(os.path.join(WORK, "garbage.tif"), "wb").write(b"II*\0garbage")
     open(os.path.join(WORK, "not.h5"), "wb").write(b"not an hdf5 file")
+    open(os.path.join(WORK, "gz.nrrd"), "wb").write(b"NRRD0004\ntype: uint8\ndimension: 3\nsizes: 8 8 8\n"
+                                                    b"encoding: gzip\n\n")
     with h5py.File(os.path.join(WORK, "flat.h5"), "w") as f:
         f["image"] = np.zeros((8, 8), np.uint8)
     with h5py.File(os.path.join(WORK, "two.h5"), "w") as f:
@@ -197,20 +236,16 @@ def malformed():
         (image_scene("m_tif", 'file = "garbage.tif"\nsolid_labels = [1]'), "garbage.tif", "not a readable TIFF"),
         (image_scene("m_rgb", 'file = "rgb.tif"\nsolid_labels = [1]'), "rgb.tif", "one unsigned 8- or 16-bit sample"),
         (image_scene("m_h5", 'file = "not.h5"\nsolid_labels = [1]'), "not.h5", "not a readable HDF5"),
+        (image_scene("m_nrrd", 'file = "gz.nrrd"\nsolid_labels = [1]'), "gz.nrrd", "only raw is read"),
+        (image_scene("m_nrrd2", 'file = "not.h5"\nformat = "nrrd"\nsolid_labels = [1]'), "not.h5",
+         "not a NRRD file"),
         (image_scene("m_rank", 'file = "flat.h5"\nsolid_labels = [1]'), "flat.h5", "2 dimensions"),
         (image_scene("m_two", 'file = "two.h5"\nsolid_labels = [1]'), "two.h5", "name one with image.dataset"),
         (image_scene("m_crop", 'file = "short.raw"\nsize = [8, 8, 8]\nsolid_labels = [1]\ncrop_size = [9, 8, 8]'),
          "image.crop_size", "leaves the image"),
         (image_scene("m_labels", 'file = "short.raw"\nsize = [8, 8, 8]'), "image.solid_labels", "give either"),
-        (write("m_csv.toml", """[scene]
-dimension = 3
-[cell]
-size = [0.004, 0.004, 0.004]
-[geometry]
-grains = "bad.csv"
-[resolution]
-spacing = 0.0001
-""" + FIXED), "bad.csv:2", "expected 4 numbers"),
+        (cell_scene("m_csv.toml", (0.004, 0.004, 0.004), '[geometry]\ngrains = "bad.csv"', 0.0001), "bad.csv:2",
+         "expected 4 numbers"),
     ]
     for scene, name, reason in cases:
         p = subprocess.run([EXE, "check", scene], capture_output=True, text=True)
@@ -362,24 +397,69 @@ def percolation():
     check("no fluid path" in p.stderr and "k = 0" in p.stderr, "no path along y: exit 2 with k = 0")
     check(not os.path.exists(os.path.join(WORK, "runs", "nopath")), "no path: no output directory")
     # The throat check: two grains 0.15 mm apart at a spacing of 0.25 mm.
-    gap = write("gap.toml", """[scene]
-dimension = 2
-[cell]
-size = [0.01, 0.005]
-[[grain]]
-diameter = 0.002
-centre = [0.0025, 0.0025]
-[[grain]]
-diameter = 0.002
-centre = [0.00465, 0.0025]
-[resolution]
-spacing = 0.00025
-[forcing]
-body_force = [0.0, -9.8]
-""" + FIXED + "[run]\nend_time = 1.0\n")
+    gap = cell_scene("gap.toml", (0.01, 0.005), "[[grain]]\ndiameter = 0.002\ncentre = [0.0025, 0.0025]\n"
+                     "[[grain]]\ndiameter = 0.002\ncentre = [0.00465, 0.0025]", 0.00025, "[0.0, -9.8]")
     out = run(["check", gap]).stdout
     print(out)
     check("warning: the gap between grains 0 and 1 is 0.6 spacings" in out, "throat of 0.15 mm at 0.25 mm warned")
+
+
+def boundaries():
+    # Closed sides: an all-pore 2D image becomes a channel between walls,
+    # h = 32 rows of fluid and 3 wall rows (the kernel support, 2.6 spacings).
+    np.zeros((32, 8), np.uint8).tofile(os.path.join(WORK, "open.raw"))
+    scene = image_scene("closed", 'file = "open.raw"\nsize = [8, 32]\nsolid_labels = [1]\nside_boundary = "closed"',
+                        dim=2, force="[9.8, 0.0]")
+    out = run(["check", scene]).stdout
+    check("lattice: 280 points (8 x 35)" in out, "closed sides: 3 solid rows added (8 x 35)")
+    dirname = os.path.join(WORK, "runs", "closed")
+    run(["run", scene, "-o", dirname, "--overwrite", "-q", "--set", "run.solver=steady", "--set",
+         "run.steady_tolerance=1e-4"])
+    k = json.load(open(os.path.join(dirname, "result.json")))["permeability"]["k_darcy_m2"]
+    exact_k = (32e-4) ** 3 / (12 * 35e-4)
+    print(f"closed sides: k = {k:.6e} m^2, channel h^3 / (12 H) = {exact_k:.6e} m^2, error {k / exact_k - 1:+.3%}")
+    check(abs(k / exact_k - 1) < 5e-3, "closed sides: the channel's k within 0.5 %")
+
+    # Mirror along the flow: the same as the image mirrored by hand, periodic.
+    im = np.zeros((10, 12), np.uint8)  # [y, x]
+    im[2:6, 3:5] = 1
+    im[4:9, 8:11] = 1
+    im.tofile(os.path.join(WORK, "step.raw"))
+    np.concatenate([im, im[:, ::-1]], axis=1).tofile(os.path.join(WORK, "step_mirrored.raw"))
+    mirrored = image_scene("mirror", 'file = "step.raw"\nsize = [12, 10]\nsolid_labels = [1]\nflow_boundary = "mirror"',
+                           dim=2, force="[9.8, 0.0]")
+    by_hand = image_scene("by_hand", 'file = "step_mirrored.raw"\nsize = [24, 10]\nsolid_labels = [1]', dim=2,
+                          force="[9.8, 0.0]")
+    k1, f1, _ = march(mirrored, "mirror")
+    k2, f2, _ = march(by_hand, "by_hand")
+    print(f"mirror: k = {k1:.12e} m^2 ({f1} fluid), mirrored by hand {k2:.12e} m^2 ({f2} fluid)")
+    check(f1 == f2 and abs(k1 / k2 - 1) < 1e-9, "mirror: the image mirrored by hand, same particles and k")
+    p = subprocess.run([EXE, "check", mirrored, "--set", "forcing.body_force=[9.8, 1.0]"], capture_output=True,
+                       text=True)
+    check(p.returncode == 2 and "body force along one axis" in p.stderr, "mirror with an oblique force: exit 2")
+
+
+def scale():
+    # 10 000 grains in a 200^3 lattice, placed at random (few enough that
+    # three seldom share a point): the given porosity (pairwise overlaps
+    # counted once) against the lattice's.
+    cell_scene("g10k.toml", (0.02, 0.02, 0.02), '[geometry]\ngrains = "g10k.csv"', 0.0001)
+    here = os.path.dirname(os.path.abspath(__file__))
+    subprocess.run(["/usr/bin/python3", os.path.join(here, "..", "..", "tools", "random_pack.py"), "--grains", "10000",
+                    "--side", "0.02", "--iterations", "0", "--diameter", "0.0004", "--csv",
+                    os.path.join(WORK, "g10k.csv")], check=True, capture_output=True)
+    out = run(["check", os.path.join(WORK, "g10k.toml")]).stdout
+    print(out)
+    given = float(out.split("porosity: ")[1].split()[0])
+    lattice = float(out.split("on the lattice")[0].split()[-1])
+    check("grains: 10000," in out, "10 000 grains read")
+    check(abs(given - lattice) < 2e-3, f"porosity as given {given} and on the lattice {lattice} agree to 2e-3")
+    # A lattice that would not fit the machine is refused before it is built.
+    big = cell_scene("huge.toml", (1.0, 1.0, 1.0), "[[grain]]\ndiameter = 0.5", 0.0005)
+    p = subprocess.run([EXE, "check", big], capture_output=True, text=True)
+    print(p.stderr.strip())
+    check(p.returncode == 2 and "8000000000 points needs about 240 GB to build" in p.stderr,
+          "8e9 points: refused before the build, exit 2")
 
 
 # At 8 particles per mean diameter the narrowest throats hold 2-6 spacings
@@ -403,7 +483,7 @@ def packing():
 
 
 {"readers": readers, "malformed": malformed, "supercell": supercell, "symmetry": symmetry, "exact": exact,
- "percolation": percolation, "packing": packing}[TEST]()
+ "percolation": percolation, "boundaries": boundaries, "scale": scale, "packing": packing}[TEST]()
 if failures:
     print(f"{len(failures)} failure(s)")
     sys.exit(1)

@@ -164,15 +164,16 @@ add_test(NAME ${POREPH_BACKEND}.cli.steady_not_converged
 add_test(NAME ${POREPH_BACKEND}.cli.steady_not_converged_result
          COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'/result.json')); assert r['status']=='not converged' and not r['steady_solver']['converged'] and 'permeability' not in r, r['status']; print('no k reported; residual', r['steady_solver']['relative_residual'])" ${RUNS}/steady_not_converged)
 set_tests_properties(${POREPH_BACKEND}.cli.steady_not_converged_result PROPERTIES DEPENDS ${POREPH_BACKEND}.cli.steady_not_converged)
-# Too low a sound speed (PySPH's lattice_cylinders, c = 5e-4 m/s): the steady
-# state passes the density bound and the diagnosis names the sound speed
-# Morris et al.'s criteria ask for; fluid.sound_speed = "auto" picks one. The
-# density converges slower than the momentum: at the default residual
-# tolerance 1e-2 its deviation is 0.042, at 1e-3 0.052, converged 0.062.
+# Too low a sound speed (PySPH's lattice_cylinders at c = 4e-4 m/s, below its
+# 5e-4): the steady state passes the density bound and the diagnosis names
+# the sound speed Morris et al.'s criteria ask for; fluid.sound_speed = "auto"
+# picks one. The density converges slower than the momentum (at 5e-4 m/s its
+# deviation is 0.042 at the default residual tolerance, 0.062 converged), so
+# the case sits well past the bound.
 add_test(NAME ${POREPH_BACKEND}.cli.sound_speed_hint
-         COMMAND ${CLI_DIR}/expect.sh 3 "steady state with density deviation 0.05[0-9]* beyond the bound.*the sound speed c = 0.0005 m/s is too low.*fluid.sound_speed = 0.00122 m/s keeps delta near 0.01"
+         COMMAND ${CLI_DIR}/expect.sh 3 "steady state with density deviation 0.0[6-9][0-9]* beyond the bound.*the sound speed c = 0.0004 m/s is too low.*fluid.sound_speed = 0.0012[0-9] m/s keeps delta near 0.01"
                  ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/lattice-cylinders-pysph.toml --set numerics.particles=fixed
-                 --set run.solver=steady --set run.residual_tolerance=1e-3 -o ${RUNS}/sound_speed_hint --overwrite --quiet)
+                 --set run.solver=steady --set fluid.sound_speed=0.0004 -o ${RUNS}/sound_speed_hint --overwrite --quiet)
 add_test(NAME ${POREPH_BACKEND}.cli.sound_speed_auto
          COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml --set fluid.sound_speed=auto
                  --set resolution.spacing=0.00025 -o ${RUNS}/sound_speed_auto --overwrite --quiet)

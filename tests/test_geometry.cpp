@@ -39,9 +39,11 @@ void grain_volume(int per_diameter, double fraction) {
   for (long i = 0; i < geo.grid.size(); ++i)
     if (geo.grid.point[i] != GridPoint::Fluid) {
       std::array<long, D> idx;
-      long rest = i;
-      for (int d = 0; d < D; ++d, rest /= geo.grid.n[d - 1])
+      long rest = i;  // x fastest
+      for (int d = 0; d < D; ++d) {
         idx[d] = std::lround(2 * ((rest % geo.grid.n[d] + 0.5) * s.dx - g.centre[d]) / s.dx);
+        rest /= geo.grid.n[d];
+      }
       solid.insert(idx);
     }
   for (auto idx : solid)

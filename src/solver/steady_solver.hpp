@@ -120,7 +120,6 @@ class SteadySolver {
 
   double pseudo_step() const { return tau_; }
   double pseudo_sound_speed() const { return c_pseudo_; }
-  long evaluations() const { return evaluations_; }
   // Bytes per particle of the solver's vectors: (2 m + 4) state vectors.
   std::size_t bytes_per_particle() const { return (2 * m_ + 4) * (D + 1) * sizeof(double); }
 

@@ -317,10 +317,9 @@ void measure_grains(const Scene& s, GeometryReport& r) {
             }
             r.narrowest_gap = 0, r.gap_pair = {long(i), long(j)};
             if (dist <= std::abs(r1 - r2)) {  // one inside the other
-              const double small = std::min(r1, r2), big = std::max(r1, r2);
+              const double small = std::min(r1, r2);
               volume -= D == 3 ? 4.0 / 3 * M_PI * std::pow(small, 3) : M_PI * small * small;
               surface -= D == 3 ? 4 * M_PI * small * small : 2 * M_PI * small;
-              (void)big;
               continue;
             }
             const double c1 = std::clamp((dist2 + r1 * r1 - r2 * r2) / (2 * dist * r1), -1.0, 1.0);

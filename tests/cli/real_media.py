@@ -67,7 +67,7 @@ def tensor(scene, name, extra=()):
     return json.load(open(os.path.join(out, "tensor.json")))
 
 
-def cell_scene(name, size, solid, spacing, force="[0.0, 0.0, -9.8]"):
+def cell_scene(name, size, solid, spacing, force="[0.0, 0.0, -9.8]", numerics=""):
     """A scene of a periodic cell `size` [m] holding `solid` (TOML tables)."""
     return write(name, f"""[scene]
 dimension = {len(size)}
@@ -78,7 +78,7 @@ size = {list(size)}
 spacing = {spacing}
 [forcing]
 body_force = {force}
-{FIXED}[run]
+{FIXED}{numerics}[run]
 end_time = 1.0
 """)
 
@@ -129,18 +129,8 @@ def readers():
         "hdf5 [x, y, z]": image_scene("h5", 'file = "sc.h5"\nsolid_labels = [1]'),
     }
     L, d = n * 0.0001, diameter * 0.0001
-    scenes["[[grain]]"] = write("grain.toml", f"""[scene]
-dimension = 3
-[cell]
-size = [{L}, {L}, {L}]
-[[grain]]
-diameter = {d}
-[resolution]
-spacing = 0.0001
-[forcing]
-body_force = [0.0, 0.0, -9.8]
-{FIXED}grain_volume = "inside"
-""")
+    inside = 'grain_volume = "inside"\n'
+    scenes["[[grain]]"] = cell_scene("grain.toml", (L, L, L), f"[[grain]]\ndiameter = {d}", 0.0001, numerics=inside)
     scenes["geometry.lattice sc"] = write("preset.toml", f"""[scene]
 dimension = 3
 [geometry]
@@ -154,18 +144,8 @@ body_force = [0.0, 0.0, -9.8]
 {FIXED}grain_volume = "inside"
 """)
     write("one.csv", f"x,y,z,diameter\n{L / 2},{L / 2},{L / 2},{d}\n")
-    scenes["geometry.grains file"] = write("file.toml", f"""[scene]
-dimension = 3
-[cell]
-size = [{L}, {L}, {L}]
-[geometry]
-grains = "one.csv"
-[resolution]
-spacing = 0.0001
-[forcing]
-body_force = [0.0, 0.0, -9.8]
-{FIXED}grain_volume = "inside"
-""")
+    scenes["geometry.grains file"] = cell_scene("file.toml", (L, L, L), '[geometry]\ngrains = "one.csv"', 0.0001,
+                                                numerics=inside)
     # The same sphere inside a larger image (cropped back), and doubled in
     # every direction (coarsened back by 2).
     big = np.full((n + 5, n + 4, n + 3), 1, np.uint8)

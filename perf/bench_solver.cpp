@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "solver/solver.hpp"
 
@@ -109,6 +110,33 @@ void BM_ForceKernel(benchmark::State& state) {
   state.counters["dram_bytes_per_s"] = benchmark::Counter(bytes, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The shared pass of the steady solver's tensor: K flow fields (each a copy
+// of the particles' own) under K body forces in one pass over the
+// neighbours; per_field_s against BM_ForceKernel's time is its gain.
+template <int D, int K>
+void BM_SharedPass(benchmark::State& state) {
+  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
+  using Mem = typename BenchSolver<D>::memory_space;
+  FieldSet<D, Mem, K> fields;
+  fields.u[0] = solver.particles();
+  for (int k = 0; k < K; ++k) {
+    if (k > 0) {
+      fields.u[k] = FlowField<D, Mem>(solver.particles().n, "field" + std::to_string(k) + "_");
+      Kokkos::deep_copy(fields.u[k].v, solver.particles().v);
+      Kokkos::deep_copy(fields.u[k].rho, solver.particles().rho);
+      Kokkos::deep_copy(fields.u[k].p, solver.particles().p);
+      Kokkos::deep_copy(fields.u[k].inv_rho, solver.particles().inv_rho);
+      Kokkos::deep_copy(fields.u[k].p_over_rho2, solver.particles().p_over_rho2);
+    }
+    fields.g[k] = Vec<D>::zero();
+    fields.g[k][k % D] = -9.8;
+  }
+  const double pairs = count_pairs(solver);
+  timed(state, solver.space(), [&] { solver.evaluate_forces(fields); });
+  counters(state, solver, pairs, K);
+  state.counters["fields"] = K;
+}
+
 // The dummy-wall pass alone: the solid particles' state from their fluid
 // neighbours (pairs counted are those of the whole scene, for comparison).
 template <int D>
@@ -175,6 +203,11 @@ void sizes2(benchmark::internal::Benchmark* b) {
 
 BENCHMARK_TEMPLATE(BM_ForceKernel, 3)->Apply(sizes3);
 BENCHMARK_TEMPLATE(BM_ForceKernel, 2)->Apply(sizes2);
+BENCHMARK_TEMPLATE(BM_SharedPass, 3, 1)->Apply(default3);
+BENCHMARK_TEMPLATE(BM_SharedPass, 3, 2)->Apply(default3);
+BENCHMARK_TEMPLATE(BM_SharedPass, 3, 3)->Apply(default3);
+BENCHMARK_TEMPLATE(BM_SharedPass, 2, 1)->Apply(default2);
+BENCHMARK_TEMPLATE(BM_SharedPass, 2, 2)->Apply(default2);
 BENCHMARK_TEMPLATE(BM_WallKernel, 3)->Apply(default3);
 BENCHMARK_TEMPLATE(BM_WallKernel, 2)->Apply(default2);
 BENCHMARK_TEMPLATE(BM_Binning, 3)->Apply(sizes3);

@@ -10,6 +10,7 @@ add_executable(poresph_tests
   test_conservation.cpp
   test_references.cpp
   test_steady_state.cpp
+  test_shared_pass.cpp
   test_geometry.cpp
   test_guards.cpp
   test_stepping.cpp

@@ -15,8 +15,11 @@ struct FlowStats {
   double mean_speed = 0.0;                     // mean |v| over fluid particles [m/s]
 };
 
+// Over the fluid of the particles p, in the flow field u (the particles' own
+// by default).
 template <int D, class ExecSpace, class Mem>
-FlowStats measure_flow(const ExecSpace& space, const Particles<D, Mem>& p, double mass, double cell_volume) {
+FlowStats measure_flow(const ExecSpace& space, const Particles<D, Mem>& p, const FlowField<D, Mem>& u, double mass,
+                       double cell_volume) {
   double ke = 0.0, vol = 0.0, speed = 0.0;
   double sum_v[3] = {0, 0, 0}, sum_q[3] = {0, 0, 0};
   int count = 0;
@@ -25,8 +28,8 @@ FlowStats measure_flow(const ExecSpace& space, const Particles<D, Mem>& p, doubl
       KOKKOS_LAMBDA(const int i, double& e, double& vf, double& v0, double& v1, double& v2, double& q0, double& q1,
                     double& q2, double& sp, int& nf) {
         if (p.type(i) != Fluid) return;
-        const Vec<D> v = load<D>(p.v, i);
-        const double volume = mass / p.rho(i);
+        const Vec<D> v = load<D>(u.v, i);
+        const double volume = mass / u.rho(i);
         e += 0.5 * mass * norm2(v);
         sp += compat::sqrt(norm2(v));
         vf += volume;
@@ -45,6 +48,11 @@ FlowStats measure_flow(const ExecSpace& space, const Particles<D, Mem>& p, doubl
     s.superficial[d] = sum_q[d] / cell_volume;
   }
   return s;
+}
+
+template <int D, class ExecSpace, class Mem>
+FlowStats measure_flow(const ExecSpace& space, const Particles<D, Mem>& p, double mass, double cell_volume) {
+  return measure_flow<D>(space, p, p, mass, cell_volume);
 }
 
 // Mean velocity component `axis` of the fluid particles in the slab

@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 #include "analysis/flow_stats.hpp"
@@ -185,219 +187,56 @@ Geometry checked_geometry(const Scene& s, bool print) {
 
 namespace {
 
-// What the steady solver reached.
+// What the steady solver reached for one forcing.
 struct SteadyReport {
   bool converged = false;
   SteadyIteration last;
   double pseudo_dt = 0.0;           // [s]
   double pseudo_sound_speed = 0.0;  // [m/s]
   std::size_t bytes_per_particle = 0;
+  int side_by_side = 1;   // forcings solved together, sharing their force passes
+  long passes = 0;        // shared force passes of their solve
   std::string diagnosis;  // why it stopped unconverged
 };
 
-// Iterates the steady solver to its tolerances (residual and the estimated
-// error of U_s), one time-series row per iteration; leaves the solution,
-// with its forces evaluated, in the solver's particles.
-template <int D, class Kernel>
-SteadyReport solve_steady(Solver<D, Kernel>& solver, const Scene& s, const GeometryReport& geometry, CsvWriter& series,
-                          const Vec<D>& along, bool progress, Clock::time_point wall_start) {
-  SteadySolver<D, Kernel> steady(solver, {s.anderson_depth, s.pseudo_steps, s.pseudo_sound_speed,
-                                          kozeny_carman(geometry.porosity, geometry.specific_surface)});
-  SteadyReport r;
-  r.pseudo_dt = steady.pseudo_step();
-  r.pseudo_sound_speed = steady.pseudo_sound_speed();
-  r.bytes_per_particle = steady.bytes_per_particle();
-  // Without run.steady_tolerance (0: off for the marching), 0.1 %.
-  const double tolerance = s.steady_tolerance > 0 ? s.steady_tolerance : 1e-3;
-  auto last_progress = Clock::now();
-  std::vector<double> history;
-  for (long k = 0; k < s.max_iterations; ++k) {
-    const SteadyIteration it = steady.iterate(along);
-    r.last = it;
-    history.push_back(it.relative_residual);
-    series.row({double(it.iteration), double(it.evaluations), it.relative_residual, it.momentum_residual,
-                it.continuity_residual, it.superficial, it.error_estimate});
-    if (!it.finite) {
-      r.diagnosis = "non-finite state at iteration " + std::to_string(k);
-      break;
-    }
-    // Half the tolerance: the estimate is a heuristic (docs/steady-solver.md).
-    if (it.relative_residual < s.residual_tolerance && it.error_estimate < 0.5 * tolerance * std::abs(it.superficial)) {
-      r.converged = true;
-      break;
-    }
-    if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
-      last_progress = Clock::now();
-      const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
-      std::fprintf(stderr, "\riteration %ld (%ld force evaluations) residual %.3e U_s=%.6e m/s error %.1e m/s %.0f s  ",
-                   it.iteration, it.evaluations, it.relative_residual, it.superficial, it.error_estimate, wall);
-    }
-  }
-  if (!r.converged && r.diagnosis.empty()) {
-    std::ostringstream msg;
-    msg.precision(3);
-    msg << "not converged in run.max_iterations = " << s.max_iterations << " iterations: relative residual";
-    const std::size_t n = history.size();
-    for (std::size_t i : {std::size_t(0), n / 4, n / 2, 3 * n / 4, n - 1})
-      if (i < n) msg << " " << history[i] << " (" << i << ")";
-    msg << "; estimated error of U_s " << r.last.error_estimate << " m/s";
-    r.diagnosis = msg.str();
-  }
-  steady.finish();
-  return r;
-}
+// What a run's solve reached, for its result.json and summary.
+struct Outcome {
+  RunResult result;  // status and exit code
+  std::string diagnosis;
+  FlowStats stats;                              // of the final state
+  double superficial = 0.0;                     // the steady U_s along the forcing [m/s]
+  const SteadyReport* steady_report = nullptr;  // the steady solver's
+  const SteadyState* march = nullptr;           // the marching's steady-state detector
+  double sample_interval = 0.0;                 // [s]
+  bool planes = false;                          // plane velocities sampled
+  Clock::time_point wall_start, loop_start;
+};
 
+// Completes a run's result from its final state in the solver's particles
+// and writes result.json (and the summary).
 template <int D, class Kernel>
-RunResult run(const Scene& s, const RunOptions& opt) {
-  const auto wall_start = Clock::now();
-  const Geometry geometry = checked_geometry(s, opt.summary);
-  OutputDir out(opt.output, opt.overwrite);
-  Solver<D, Kernel> solver(s, geometry);
-  const double cell_volume = solver.box().volume();
-  const bool progress = !opt.quiet && isatty(STDERR_FILENO);
-
-  // The forcing axis (largest body-force component) and the paper's two
-  // planes: through the first grain's centre and one spacing below it.
-  int axis = 0;
+RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& out, const Solver<D, Kernel>& solver,
+                       const GeometryReport& geo, const Outcome& o) {
+  RunResult result = o.result;
+  const std::string& diagnosis = o.diagnosis;
+  const FlowStats& stats = o.stats;
+  const bool steady_solver = o.steady_report != nullptr;
+  const SteadyReport report = steady_solver ? *o.steady_report : SteadyReport{};
   double g = 0.0;
-  for (int d = 0; d < D; ++d) {
-    g += s.body_force[d] * s.body_force[d];
-    if (std::abs(s.body_force[d]) > std::abs(s.body_force[axis])) axis = d;
-  }
+  for (int d = 0; d < D; ++d) g += s.body_force[d] * s.body_force[d];
   g = std::sqrt(g);
-  const SolidSpec* grain = nullptr;
-  for (const auto& sp : s.solids)
-    if (sp.kind == SolidSpec::Sphere && !grain) grain = &sp;
-  const bool planes = s.plane_velocities && grain && g > 0;
-  const double downstream = s.body_force[axis] < 0 ? -1.0 : 1.0;
-  const double plane_centre = planes ? grain->centre[axis] : 0.0;
-  const double plane_below = planes ? plane_centre + downstream * (0.5 * grain->diameter + s.dx) : 0.0;
-
-  const bool steady_solver = s.solver == SolverKind::Steady;
-  std::vector<std::string> columns = {"time_s", "dt_s", "kinetic_energy_J", "max_density_deviation"};
-  const char* axes = "xyz";
-  for (int d = 0; d < D; ++d) columns.push_back(std::string("mean_u") + axes[d] + "_m_per_s");
-  for (int d = 0; d < D; ++d) columns.push_back(std::string("superficial_u") + axes[d] + "_m_per_s");
-  if (planes) {
-    columns.push_back(std::string("plane_centre_u") + axes[axis] + "_m_per_s");
-    columns.push_back(std::string("plane_below_u") + axes[axis] + "_m_per_s");
-  }
-  columns.push_back("dt_limiter");
-  if (steady_solver)
-    columns = {"iteration",
-               "force_evaluations",
-               "relative_residual",
-               "momentum_residual",
-               "continuity_residual",
-               "superficial_velocity_m_per_s",
-               "error_estimate_m_per_s"};
-  CsvWriter series(out, "timeseries.csv", columns);
-  SnapshotSeries snapshots(out);
-  // The default steady window follows the physics, not the end time: it
-  // starts at the slowest viscous decay time of the cell, 1 / (nu k_min^2)
-  // with k_min = 2 pi / the longest side, and grows to the fitted time
-  // constant of the transient; the samples come at least five per window.
-  double longest = 0.0;
-  for (int d = 0; d < D; ++d) longest = std::max(longest, s.box[d]);
-  const double viscous_time = longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu);
-  SteadyState steady(s.steady_tolerance, s.steady_window > 0 ? s.steady_window : viscous_time, s.steady_window <= 0);
-  const double sample_dt = s.sample_interval > 0 ? s.sample_interval : std::min(s.t_end / 200, steady.window() / 5);
-  double next_sample = 0.0, next_snapshot = s.snapshot_interval > 0 ? 0.0 : 1e300;
-  FlowStats stats;
   auto along = [&](const std::array<double, 3>& v) {
     double u = 0.0;
     for (int d = 0; d < D; ++d) u += v[d] * s.body_force[d] / g;
     return u;
   };
-  auto sample = [&] {
-    stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
-    std::vector<double> row = {solver.time(), solver.last_step().dt, stats.kinetic_energy,
-                               solver.last_step().density_deviation};
-    for (int d = 0; d < D; ++d) row.push_back(stats.mean[d]);
-    for (int d = 0; d < D; ++d) row.push_back(stats.superficial[d]);
-    if (planes)
-      for (double x : {plane_centre, plane_below})
-        row.push_back(plane_velocity<D>(solver.space(), solver.particles(), s.box[axis], axis, x, s.dx));
-    series.row(row, to_string(solver.last_step().limiter));
-    if (g > 0) steady.add(solver.time(), along(stats.superficial));
-  };
-  // Whether the run may stop: steady to the tolerance by the chosen method.
-  long samples = 0;
-  auto is_steady = [&] {
-    if (s.steady_tolerance <= 0 || g == 0) return false;
-    if (s.steady_method == "plain") return steady.plain_converged();
-    return ++samples % 5 == 0 && steady.refit().valid && steady.fit_converged();
-  };
-  auto last_progress = Clock::now();
-  RunResult result;
-  result.status = "completed";
-  std::string diagnosis;
-  const auto loop_start = Clock::now();
-  SteadyReport report;
-  try {
-    if (steady_solver) {
-      Vec<D> dir;
-      for (int d = 0; d < D; ++d) dir[d] = g > 0 ? s.body_force[d] / g : 0.0;
-      report = solve_steady(solver, s, geometry.report, series, dir, progress, wall_start);
-      stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
-      result.status = report.converged ? "steady" : "not converged";
-      if (!report.converged) result.exit_code = 5, diagnosis = report.diagnosis;
-      // A steady state past the density bound is no weakly compressible answer.
-      const double deviation = max_density_deviation<D>(solver);
-      if (report.converged && deviation > s.density_bound) {
-        result.status = "unstable";
-        result.exit_code = 3;
-        diagnosis = "steady state with density deviation " + std::to_string(deviation) +
-                    " beyond the bound density_bound = " + std::to_string(s.density_bound) +
-                    sound_speed_hint(s, max_speed<D>(solver), deviation);
-      }
-      if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
-    }
-    while (!steady_solver && solver.time() < s.t_end * (1 - 1e-12) &&
-           (s.max_steps == 0 || solver.steps() < s.max_steps)) {
-      if (solver.time() >= next_sample * (1 - 1e-12)) {
-        sample();
-        next_sample += sample_dt;
-        if (is_steady()) {
-          result.status = "steady";
-          break;
-        }
-      }
-      if (solver.time() >= next_snapshot * (1 - 1e-12)) {
-        snapshots.write(snapshot(solver));
-        next_snapshot += s.snapshot_interval;
-      }
-      solver.advance(std::min({next_sample, next_snapshot, s.t_end}),
-                     s.max_steps > 0 ? s.max_steps - solver.steps() : 0);
-      if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
-        last_progress = Clock::now();
-        const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
-        const double frac = solver.time() / s.t_end;
-        std::fprintf(stderr,
-                     "\r%5.1f%% step %ld t=%.4g s dt=%.2e s (%s) U_s=%.3e m/s KE=%.3e J drho=%.1e %.2e p-steps/s "
-                     "ETA %.0f s  ",
-                     100 * frac, solver.steps(), solver.time(), solver.last_step().dt,
-                     to_string(solver.last_step().limiter), g > 0 ? along(stats.superficial) : 0.0,
-                     stats.kinetic_energy, solver.last_step().density_deviation,
-                     double(solver.particles().n) * solver.steps() / wall, wall * (1 - frac) / std::max(frac, 1e-9));
-      }
-    }
-    if (!steady_solver && result.status != "steady") sample();
-    if (!steady_solver && s.snapshot_interval > 0) snapshots.write(snapshot(solver));
-  } catch (const InstabilityError& e) {
-    result.status = "unstable";
-    diagnosis = e.what();
-    result.exit_code = 3;
-    // "final" is the failing state, not the last sample before it.
-    stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
-    snapshots.write(snapshot(solver));  // the failing state, for ParaView
-  }
-  if (progress) std::fprintf(stderr, "\n");
-  series.close();
+  const auto wall_start = o.wall_start, loop_start = o.loop_start;
   result.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   result.loop_time = std::chrono::duration<double>(Clock::now() - loop_start).count();
   result.steps = solver.steps();
   result.force_evaluations = steady_solver ? report.last.evaluations : solver.steps();
+  result.side_by_side = report.side_by_side;
+  result.force_passes = steady_solver ? report.passes : solver.steps();
   result.simulated_time = solver.time();
   result.particles = solver.particles().n;
   result.fluid = solver.fluid_count();
@@ -405,17 +244,11 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   const double throughput = double(result.particles) * result.steps / result.wall_time;
   // An unstable run measured nothing: no permeability is reported for it.
   Permeability k;
-  if (result.exit_code == 0) k = permeability<D>(s, stats, solver.fluid_count(), geometry.report.solid);
-  // The steady value: the fit's extrapolation, else the last window's mean.
-  const bool fitted =
-      s.steady_tolerance > 0 && s.steady_method == "fit" && steady.fit().valid && result.status == "steady";
+  if (result.exit_code == 0) k = permeability<D>(s, stats, solver.fluid_count(), geo.solid);
   double k_interstitial = 0.0;
   if (g > 0 && result.exit_code == 0) {
     result.body_force = g;
-    result.superficial = steady_solver            ? along(stats.superficial)
-                         : fitted                 ? steady.fit().u_inf
-                         : s.steady_tolerance > 0 ? steady.window_mean()
-                                                  : along(stats.superficial);
+    result.superficial = o.superficial;
     result.interstitial = along(stats.mean);
     result.k = s.mu * result.superficial / (s.rho0 * g);
     // The paper's interstitial variant, scaled like the steady estimate.
@@ -428,7 +261,6 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     for (int d = 0; d < D; ++d) result.superficial_vector[d] = stats.superficial[d];
     result.tortuosity = along(stats.mean) != 0 ? stats.mean_speed / along(stats.mean) : 0.0;
   }
-  const GeometryReport& geo = geometry.report;
   result.porosity = geo.porosity;
   result.specific_surface = geo.specific_surface;
   result.sauter_diameter = geo.sauter_diameter;
@@ -451,8 +283,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << ", \"viscous_number\": " << solver.viscous_number() << ", \"force_number\": " << s.force_number
     << ", \"density_bound\": " << s.density_bound << ", \"solver\": " << json_string(steady_solver ? "steady" : "march")
     << ", \"end_time_s\": " << s.t_end << ", \"steady_tolerance\": " << s.steady_tolerance
-    << ", \"steady_window_s\": " << steady.window() << ", \"steady_method\": " << json_string(s.steady_method)
-    << ",\n    \"particles\": \""
+    << ", \"steady_window_s\": " << (o.march ? o.march->window() : 0.0)
+    << ", \"steady_method\": " << json_string(s.steady_method) << ",\n    \"particles\": \""
     << (!s.fixed_particles ? "moving"
         : s.convection     ? "eulerian"
                            : "fixed")
@@ -465,8 +297,8 @@ RunResult run(const Scene& s, const RunOptions& opt) {
     << (s.neighbors == NeighborSearch::Verlet ? "verlet" : "cells")
     << "\",\n    \"initial\": " << json_string(s.initial) << ", \"initial_amplitude_m_per_s\": " << s.initial_amplitude
     << ", \"max_steps\": " << s.max_steps << ", \"guard_interval\": " << s.guard_interval
-    << ", \"sample_interval_s\": " << sample_dt << ", \"snapshot_interval_s\": " << s.snapshot_interval
-    << ", \"plane_velocities\": " << (planes ? "true" : "false") << ",\n    \"solids\": [";
+    << ", \"sample_interval_s\": " << o.sample_interval << ", \"snapshot_interval_s\": " << s.snapshot_interval
+    << ", \"plane_velocities\": " << (o.planes ? "true" : "false") << ",\n    \"solids\": [";
   for (std::size_t i = 0; i < s.solids.size(); ++i) {
     const auto& sp = s.solids[i];
     j << (i ? ", " : "") << "{";
@@ -506,11 +338,12 @@ RunResult run(const Scene& s, const RunOptions& opt) {
       << ", \"error_estimate_m_per_s\": " << json_number(report.last.error_estimate)
       << ", \"residual_tolerance\": " << s.residual_tolerance << ", \"pseudo_dt_s\": " << report.pseudo_dt
       << ", \"pseudo_sound_speed_m_per_s\": " << report.pseudo_sound_speed << ", \"pseudo_steps\": " << s.pseudo_steps
-      << ", \"anderson_depth\": " << s.anderson_depth
-      << ", \"krylov_bytes_per_particle\": " << report.bytes_per_particle << "}";
-  if (steady.fit().valid)
-    j << ",\n  \"steady_fit\": {\"u_inf_m_per_s\": " << steady.fit().u_inf
-      << ", \"sigma_m_per_s\": " << steady.fit().sigma << ", \"tau_s\": " << steady.fit().tau << "}";
+      << ", \"anderson_depth\": " << s.anderson_depth << ", \"side_by_side\": " << report.side_by_side
+      << ", \"force_passes\": " << report.passes << ", \"krylov_bytes_per_particle\": " << report.bytes_per_particle
+      << "}";
+  if (o.march && o.march->fit().valid)
+    j << ",\n  \"steady_fit\": {\"u_inf_m_per_s\": " << o.march->fit().u_inf
+      << ", \"sigma_m_per_s\": " << o.march->fit().sigma << ", \"tau_s\": " << o.march->fit().tau << "}";
   if (k.available) {
     j << ",\n  \"permeability\": {\"k_darcy_m2\": " << result.k << ", \"k_interstitial_m2\": " << k_interstitial
       << ", \"superficial_velocity_m_per_s\": " << result.superficial << ", \"solid_fraction\": " << k.solid_fraction
@@ -573,22 +406,351 @@ RunResult run(const Scene& s, const RunOptions& opt) {
   }
   return result;
 }
+// A marching run of one forcing on its geometry.
+template <int D, class Kernel>
+RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geometry, Clock::time_point wall_start) {
+  OutputDir out(opt.output, opt.overwrite);
+  Solver<D, Kernel> solver(s, geometry);
+  const double cell_volume = solver.box().volume();
+  const bool progress = !opt.quiet && isatty(STDERR_FILENO);
+
+  // The forcing axis (largest body-force component) and the paper's two
+  // planes: through the first grain's centre and one spacing below it.
+  int axis = 0;
+  double g = 0.0;
+  for (int d = 0; d < D; ++d) {
+    g += s.body_force[d] * s.body_force[d];
+    if (std::abs(s.body_force[d]) > std::abs(s.body_force[axis])) axis = d;
+  }
+  g = std::sqrt(g);
+  const SolidSpec* grain = nullptr;
+  for (const auto& sp : s.solids)
+    if (sp.kind == SolidSpec::Sphere && !grain) grain = &sp;
+  const bool planes = s.plane_velocities && grain && g > 0;
+  const double downstream = s.body_force[axis] < 0 ? -1.0 : 1.0;
+  const double plane_centre = planes ? grain->centre[axis] : 0.0;
+  const double plane_below = planes ? plane_centre + downstream * (0.5 * grain->diameter + s.dx) : 0.0;
+
+  std::vector<std::string> columns = {"time_s", "dt_s", "kinetic_energy_J", "max_density_deviation"};
+  const char* axes = "xyz";
+  for (int d = 0; d < D; ++d) columns.push_back(std::string("mean_u") + axes[d] + "_m_per_s");
+  for (int d = 0; d < D; ++d) columns.push_back(std::string("superficial_u") + axes[d] + "_m_per_s");
+  if (planes) {
+    columns.push_back(std::string("plane_centre_u") + axes[axis] + "_m_per_s");
+    columns.push_back(std::string("plane_below_u") + axes[axis] + "_m_per_s");
+  }
+  columns.push_back("dt_limiter");
+  CsvWriter series(out, "timeseries.csv", columns);
+  SnapshotSeries snapshots(out);
+  // The default steady window follows the physics, not the end time: it
+  // starts at the slowest viscous decay time of the cell, 1 / (nu k_min^2)
+  // with k_min = 2 pi / the longest side, and grows to the fitted time
+  // constant of the transient; the samples come at least five per window.
+  double longest = 0.0;
+  for (int d = 0; d < D; ++d) longest = std::max(longest, s.box[d]);
+  const double viscous_time = longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu);
+  SteadyState steady(s.steady_tolerance, s.steady_window > 0 ? s.steady_window : viscous_time, s.steady_window <= 0);
+  const double sample_dt = s.sample_interval > 0 ? s.sample_interval : std::min(s.t_end / 200, steady.window() / 5);
+  double next_sample = 0.0, next_snapshot = s.snapshot_interval > 0 ? 0.0 : 1e300;
+  FlowStats stats;
+  auto along = [&](const std::array<double, 3>& v) {
+    double u = 0.0;
+    for (int d = 0; d < D; ++d) u += v[d] * s.body_force[d] / g;
+    return u;
+  };
+  auto sample = [&] {
+    stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
+    std::vector<double> row = {solver.time(), solver.last_step().dt, stats.kinetic_energy,
+                               solver.last_step().density_deviation};
+    for (int d = 0; d < D; ++d) row.push_back(stats.mean[d]);
+    for (int d = 0; d < D; ++d) row.push_back(stats.superficial[d]);
+    if (planes)
+      for (double x : {plane_centre, plane_below})
+        row.push_back(plane_velocity<D>(solver.space(), solver.particles(), s.box[axis], axis, x, s.dx));
+    series.row(row, to_string(solver.last_step().limiter));
+    if (g > 0) steady.add(solver.time(), along(stats.superficial));
+  };
+  // Whether the run may stop: steady to the tolerance by the chosen method.
+  long samples = 0;
+  auto is_steady = [&] {
+    if (s.steady_tolerance <= 0 || g == 0) return false;
+    if (s.steady_method == "plain") return steady.plain_converged();
+    return ++samples % 5 == 0 && steady.refit().valid && steady.fit_converged();
+  };
+  auto last_progress = Clock::now();
+  RunResult result;
+  result.status = "completed";
+  std::string diagnosis;
+  const auto loop_start = Clock::now();
+  try {
+    while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps)) {
+      if (solver.time() >= next_sample * (1 - 1e-12)) {
+        sample();
+        next_sample += sample_dt;
+        if (is_steady()) {
+          result.status = "steady";
+          break;
+        }
+      }
+      if (solver.time() >= next_snapshot * (1 - 1e-12)) {
+        snapshots.write(snapshot(solver));
+        next_snapshot += s.snapshot_interval;
+      }
+      solver.advance(std::min({next_sample, next_snapshot, s.t_end}),
+                     s.max_steps > 0 ? s.max_steps - solver.steps() : 0);
+      if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
+        last_progress = Clock::now();
+        const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
+        const double frac = solver.time() / s.t_end;
+        std::fprintf(stderr,
+                     "\r%5.1f%% step %ld t=%.4g s dt=%.2e s (%s) U_s=%.3e m/s KE=%.3e J drho=%.1e %.2e p-steps/s "
+                     "ETA %.0f s  ",
+                     100 * frac, solver.steps(), solver.time(), solver.last_step().dt,
+                     to_string(solver.last_step().limiter), g > 0 ? along(stats.superficial) : 0.0,
+                     stats.kinetic_energy, solver.last_step().density_deviation,
+                     double(solver.particles().n) * solver.steps() / wall, wall * (1 - frac) / std::max(frac, 1e-9));
+      }
+    }
+    if (result.status != "steady") sample();
+    if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
+  } catch (const InstabilityError& e) {
+    result.status = "unstable";
+    diagnosis = e.what();
+    result.exit_code = 3;
+    // "final" is the failing state, not the last sample before it.
+    stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
+    snapshots.write(snapshot(solver));  // the failing state, for ParaView
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  series.close();
+  Outcome o;
+  o.result = result;
+  o.diagnosis = diagnosis;
+  o.stats = stats;
+  // The steady value: the fit's extrapolation, else the last window's mean.
+  const bool fitted =
+      s.steady_tolerance > 0 && s.steady_method == "fit" && steady.fit().valid && result.status == "steady";
+  o.superficial = fitted                   ? steady.fit().u_inf
+                  : s.steady_tolerance > 0 ? steady.window_mean()
+                                           : (g > 0 ? along(stats.superficial) : 0.0);
+  o.march = &steady;
+  o.sample_interval = sample_dt;
+  o.planes = planes;
+  o.wall_start = wall_start;
+  o.loop_start = loop_start;
+  return write_result(s, opt, out, solver, geometry.report, o);
+}
+
+// Iterates the steady solver's fields to their tolerances (residual and the
+// estimated error of U_s), one time-series row per iteration in each
+// field's series; a field stops iterating once converged.
+template <int D, class Kernel>
+std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Scene& s,
+                                       const std::vector<std::unique_ptr<CsvWriter>>& series, bool progress,
+                                       Clock::time_point wall_start) {
+  const int n = steady.fields();
+  std::vector<SteadyReport> r(n);
+  std::vector<std::vector<double>> history(n);
+  // Without run.steady_tolerance (0: off for the marching), 0.1 %.
+  const double tolerance = s.steady_tolerance > 0 ? s.steady_tolerance : 1e-3;
+  auto last_progress = Clock::now();
+  int open = n;
+  for (long k = 0; k < s.max_iterations && open > 0; ++k) {
+    const std::vector<SteadyIteration>& its = steady.iterate();
+    for (int f = 0; f < n; ++f) {
+      if (!steady.active(f)) continue;
+      const SteadyIteration& it = its[f];
+      r[f].last = it;
+      history[f].push_back(it.relative_residual);
+      series[f]->row({double(it.iteration), double(it.evaluations), it.relative_residual, it.momentum_residual,
+                      it.continuity_residual, it.superficial, it.error_estimate});
+      if (!it.finite) r[f].diagnosis = "non-finite state at iteration " + std::to_string(k);
+      // Half the tolerance: the estimate is a heuristic (docs/steady-solver.md).
+      r[f].converged = it.finite && it.relative_residual < s.residual_tolerance &&
+                       it.error_estimate < 0.5 * tolerance * std::abs(it.superficial);
+      if (!it.finite || r[f].converged) steady.retire(f), --open;
+    }
+    if (progress && open > 0 && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
+      last_progress = Clock::now();
+      const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
+      int f = 0;
+      while (!steady.active(f)) ++f;
+      const SteadyIteration& it = its[f];
+      std::fprintf(stderr,
+                   "\r%siteration %ld (%ld force evaluations) residual %.3e U_s=%.6e m/s error %.1e m/s %.0f s  ",
+                   n > 1 ? ("forcing " + std::to_string(f + 1) + "/" + std::to_string(n) + " ").c_str() : "",
+                   it.iteration, it.evaluations, it.relative_residual, it.superficial, it.error_estimate, wall);
+    }
+  }
+  for (int f = 0; f < n; ++f) {
+    r[f].pseudo_dt = steady.pseudo_step();
+    r[f].pseudo_sound_speed = steady.pseudo_sound_speed();
+    r[f].bytes_per_particle = steady.bytes_per_particle();
+    r[f].side_by_side = n;
+    r[f].passes = steady.passes();
+    if (r[f].converged || !r[f].diagnosis.empty()) continue;
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "not converged in run.max_iterations = " << s.max_iterations << " iterations: relative residual";
+    const std::size_t m = history[f].size();
+    for (std::size_t i : {std::size_t(0), m / 4, m / 2, 3 * m / 4, m - 1})
+      if (i < m) msg << " " << history[f][i] << " (" << i << ")";
+    msg << "; estimated error of U_s " << r[f].last.error_estimate << " m/s";
+    r[f].diagnosis = msg.str();
+  }
+  return r;
+}
+
+// One scene under several forcings: the steady solver's, side by side in
+// groups of `group` (one set of particles, shared force passes).
+template <int D, class Kernel>
+std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>& forcings, const Geometry& geometry,
+                                  int group, Clock::time_point wall_start) {
+  std::vector<RunResult> results;
+  const std::vector<std::string> columns = {"iteration",
+                                            "force_evaluations",
+                                            "relative_residual",
+                                            "momentum_residual",
+                                            "continuity_residual",
+                                            "superficial_velocity_m_per_s",
+                                            "error_estimate_m_per_s"};
+  for (std::size_t first = 0; first < forcings.size(); first += group) {
+    const std::size_t count = std::min(forcings.size() - first, std::size_t(group));
+    std::vector<Scene> scenes;
+    std::vector<Vec<D>> forces;
+    std::vector<std::unique_ptr<OutputDir>> outs;
+    std::vector<std::unique_ptr<CsvWriter>> series;
+    for (std::size_t j = first; j < first + count; ++j) {
+      Scene sj = base;
+      sj.body_force = forcings[j].body_force;
+      Vec<D> g;
+      for (int d = 0; d < D; ++d) g[d] = sj.body_force[d];
+      scenes.push_back(sj);
+      forces.push_back(g);
+      outs.push_back(std::make_unique<OutputDir>(forcings[j].options.output, forcings[j].options.overwrite));
+      series.push_back(std::make_unique<CsvWriter>(*outs.back(), "timeseries.csv", columns));
+    }
+    const RunOptions& opt = forcings[first].options;
+    const auto group_start = first == 0 ? wall_start : Clock::now();
+    Solver<D, Kernel> solver(scenes[0], geometry);
+    const auto loop_start = Clock::now();
+    SteadySolver<D, Kernel> steady(solver,
+                                   {base.anderson_depth, base.pseudo_steps, base.pseudo_sound_speed,
+                                    kozeny_carman(geometry.report.porosity, geometry.report.specific_surface)},
+                                   forces);
+    const bool progress = !opt.quiet && isatty(STDERR_FILENO);
+    const std::vector<SteadyReport> reports = solve_steady(steady, base, series, progress, group_start);
+    if (progress) std::fprintf(stderr, "\n");
+    for (std::size_t j = 0; j < count; ++j) {
+      const Scene& s = scenes[j];
+      steady.finish(static_cast<int>(j));
+      series[j]->close();
+      Outcome o;
+      o.steady_report = &reports[j];
+      o.stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, solver.box().volume());
+      o.result.status = reports[j].converged ? "steady" : "not converged";
+      if (!reports[j].converged) o.result.exit_code = 5, o.diagnosis = reports[j].diagnosis;
+      // A steady state past the density bound is no weakly compressible answer.
+      const double deviation = max_density_deviation<D>(solver);
+      if (reports[j].converged && deviation > s.density_bound) {
+        o.result.status = "unstable";
+        o.result.exit_code = 3;
+        o.diagnosis = "steady state with density deviation " + std::to_string(deviation) +
+                      " beyond the bound density_bound = " + std::to_string(s.density_bound) +
+                      sound_speed_hint(s, max_speed<D>(solver), deviation);
+      }
+      double g = 0.0, u = 0.0;
+      for (int d = 0; d < D; ++d) g += s.body_force[d] * s.body_force[d];
+      for (int d = 0; d < D; ++d) u += o.stats.superficial[d] * s.body_force[d] / std::sqrt(g);
+      o.superficial = u;
+      if (s.snapshot_interval > 0) {
+        SnapshotSeries snapshots(*outs[j]);
+        snapshots.write(snapshot(solver));
+      }
+      o.wall_start = group_start;
+      o.loop_start = loop_start;
+      results.push_back(write_result(s, forcings[first + j].options, *outs[j], solver, geometry.report, o));
+    }
+  }
+  return results;
+}
+
+// The geometry all forcings share: forced along every axis any of them is,
+// percolating along any (clusters that percolate along none sealed).
+Scene shared_geometry_scene(const Scene& base, const std::vector<Forcing>& forcings) {
+  Scene s = base;
+  if (forcings.size() == 1) {
+    s.body_force = forcings[0].body_force;
+    return s;
+  }
+  for (int d = 0; d < 3; ++d) {
+    double largest = 0.0;
+    for (const auto& f : forcings) largest = std::max(largest, std::abs(f.body_force[d]));
+    s.body_force[d] = largest;
+  }
+  return s;
+}
+
+template <int D, class Kernel>
+std::vector<RunResult> run(const Scene& base, const std::vector<Forcing>& forcings) {
+  const auto wall_start = Clock::now();
+  const Scene shared = shared_geometry_scene(base, forcings);
+  const Geometry geometry = checked_geometry(shared, forcings[0].options.summary);
+  // The forcings with a path (a forcing percolates along an axis it pushes).
+  std::vector<Forcing> open;
+  std::vector<int> index(forcings.size(), -1);
+  for (std::size_t j = 0; j < forcings.size(); ++j) {
+    int mask = 0;
+    for (int d = 0; d < D; ++d)
+      if (forcings[j].body_force[d] != 0) mask |= 1 << d;
+    if (mask == 0 || (geometry.report.winding & mask))
+      index[j] = static_cast<int>(open.size()), open.push_back(forcings[j]);
+  }
+  std::vector<RunResult> solved;
+  if (base.solver == SolverKind::Steady) {
+    // As many side by side as the machine's memory holds.
+    const double have = available_memory();
+    int group = base.side_by_side ? static_cast<int>(open.size()) : 1;
+    while (group > 1 && have > 0 && memory_estimate(geometry.report, base, group) > have) --group;
+    solved = run_steady<D, Kernel>(base, open, geometry, std::max(group, 1), wall_start);
+  } else {
+    for (const auto& f : open) {
+      Scene s = base;
+      s.body_force = f.body_force;
+      solved.push_back(run_march<D, Kernel>(s, f.options, geometry, &f == &open[0] ? wall_start : Clock::now()));
+    }
+  }
+  std::vector<RunResult> results(forcings.size());
+  for (std::size_t j = 0; j < forcings.size(); ++j) {
+    if (index[j] >= 0) {
+      results[j] = solved[index[j]];
+    } else {
+      results[j].status = "no percolation";
+      results[j].exit_code = 2;
+    }
+  }
+  return results;
+}
 
 template <int D>
-RunResult run_dim(const Scene& s, const RunOptions& o) {
+std::vector<RunResult> run_dim(const Scene& s, const std::vector<Forcing>& f) {
   switch (s.kernel) {
     case KernelType::CubicSpline:
-      return run<D, CubicSpline<D>>(s, o);
+      return run<D, CubicSpline<D>>(s, f);
     case KernelType::WendlandC2:
-      return run<D, WendlandC2<D>>(s, o);
+      return run<D, WendlandC2<D>>(s, f);
     case KernelType::Quintic:
-      return run<D, Quintic<D>>(s, o);
+      return run<D, Quintic<D>>(s, f);
   }
   return {};
 }
 
 }  // namespace
 
-RunResult run_scene(const Scene& s, const RunOptions& o) { return s.dim == 2 ? run_dim<2>(s, o) : run_dim<3>(s, o); }
+std::vector<RunResult> run_forcings(const Scene& s, const std::vector<Forcing>& forcings) {
+  return s.dim == 2 ? run_dim<2>(s, forcings) : run_dim<3>(s, forcings);
+}
+
+RunResult run_scene(const Scene& s, const RunOptions& o) { return run_forcings(s, {{s.body_force, o}})[0]; }
 
 }  // namespace poresph

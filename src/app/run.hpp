@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <string>
+#include <vector>
 
 #include "scene/scene_file.hpp"
 
@@ -20,6 +21,8 @@ struct RunResult {
   std::string status;  // completed, steady, unstable, not converged
   long steps = 0;
   long force_evaluations = 0;   // one per marching step; the steady solver's count
+  int side_by_side = 1;         // forcings the steady solver solved together with this one
+  long force_passes = 0;        // the steady solver's force passes over all of them
   double simulated_time = 0.0;  // [s]
   double wall_time = 0.0;       // [s], set-up included
   double loop_time = 0.0;       // [s], the time-stepping loop alone
@@ -55,5 +58,18 @@ Geometry checked_geometry(const Scene& scene, bool print);
 // Runs a scene to its end time or steady state, writing output; throws
 // SceneError/OutputError on bad input.
 RunResult run_scene(const Scene& scene, const RunOptions& options);
+
+// One body force of a run and where its output goes.
+struct Forcing {
+  std::array<double, 3> body_force;  // [m/s^2]
+  RunOptions options;
+};
+
+// Runs a scene under each forcing on one geometry, which percolates along
+// any axis a forcing pushes. The steady solver solves the forcings side by
+// side, sharing each force pass, as many as the machine's memory holds; the
+// marching runs them one by one. A forcing with no fluid path along its
+// axes gets no run: exit code 2, status "no percolation" (k = 0 there).
+std::vector<RunResult> run_forcings(const Scene& scene, const std::vector<Forcing>& forcings);
 
 }  // namespace poresph

@@ -1,6 +1,7 @@
 #include "app/workflows.hpp"
 
 #include <Eigen/Dense>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -160,40 +161,54 @@ int permeability_tensor(const std::string& file, const std::vector<std::string>&
   g = std::sqrt(g);
   if (g == 0) throw SceneError(file + ": key 'forcing.body_force': the tensor needs a body-force magnitude");
   OutputDir out(opt.output, opt.overwrite);
+  // Off-diagonal entries are small differences: 0.1 % unless the scene sets a tolerance.
+  Scene scene = base;
+  if (scene.steady_tolerance <= 0) scene.steady_tolerance = 1e-3;
+  std::vector<Forcing> forcings;
+  for (int j = 0; j < D; ++j) {
+    Forcing f{{0, 0, 0}, sub_run(opt, std::string("F_") + "xyz"[j])};
+    f.body_force[j] = g;
+    forcings.push_back(f);
+  }
+  std::printf("\nPermeability tensor of %s (%d forcings, |F| = %g m/s^2 along each axis):\n", base.name.c_str(), D, g);
+  std::fflush(stdout);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<RunResult> results = run_forcings(scene, forcings);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(D, D);
   nlohmann::json runs = nlohmann::json::array();
-  std::printf("\nPermeability tensor of %s (%d runs, |F| = %g m/s^2 along each axis):\n", base.name.c_str(), D, g);
   RunResult last;
   for (int j = 0; j < D; ++j) {
-    std::vector<std::string> set = overrides;
-    std::string force = "forcing.body_force=[";
-    for (int d = 0; d < D; ++d) force += (d ? ", " : "") + std::to_string(d == j ? g : 0.0);
-    set.push_back(force + "]");
-    // Off-diagonal entries are small differences: 0.1 % unless the scene sets a tolerance.
-    Scene s = load_scene(file, set);
-    if (s.steady_tolerance <= 0) s.steady_tolerance = 1e-3;
+    const RunResult& r = results[j];
     const std::string axis(1, "xyz"[j]);
-    nlohmann::json run = {{"axis", axis}, {"output", opt.output + "/F_" + axis}};
-    try {
-      last = run_scene(s, sub_run(opt, "F_" + axis));
-    } catch (const NoPercolation& e) {
+    nlohmann::json run = {{"axis", axis}, {"output", forcings[j].options.output}};
+    if (r.status == "no percolation") {
       std::printf("  %s: no percolating path, k_i%s = 0\n", axis.c_str(), axis.c_str());
       run["percolates"] = false;
       runs.push_back(run);
       continue;
     }
-    if (last.exit_code != 0) return last.exit_code;
-    for (int i = 0; i < D; ++i) K(i, j) = s.mu * last.superficial_vector[i] / (s.rho0 * g);
-    std::printf("  %s: U_s along it %.6g m/s, %ld force evaluations, %.1f s, tortuosity %.4g\n", axis.c_str(),
-                last.superficial_vector[j], last.force_evaluations, last.wall_time, last.tortuosity);
+    if (r.exit_code != 0) {
+      std::fprintf(stderr, "poresph: tensor: the run along %s ended %s (%s/result.json)\n", axis.c_str(),
+                   r.status.c_str(), forcings[j].options.output.c_str());
+      return r.exit_code;
+    }
+    last = r;
+    for (int i = 0; i < D; ++i) K(i, j) = base.mu * r.superficial_vector[i] / (base.rho0 * g);
+    std::printf("  %s: U_s along it %.6g m/s, %ld force evaluations, tortuosity %.4g\n", axis.c_str(),
+                r.superficial_vector[j], r.force_evaluations, r.tortuosity);
     run.update({{"percolates", true},
                 {"superficial_velocity_m_per_s",
-                 std::vector<double>(last.superficial_vector.begin(), last.superficial_vector.begin() + D)},
-                {"tortuosity", last.tortuosity},
-                {"force_evaluations", last.force_evaluations},
-                {"wall_time_s", last.wall_time}});
+                 std::vector<double>(r.superficial_vector.begin(), r.superficial_vector.begin() + D)},
+                {"tortuosity", r.tortuosity},
+                {"force_evaluations", r.force_evaluations},
+                {"wall_time_s", r.wall_time}});
     runs.push_back(run);
   }
+  if (last.side_by_side > 1)
+    std::printf("  side by side: %ld shared force passes, %.1f s wall in all\n", last.force_passes, wall);
+  else
+    std::printf("  one after another: %.1f s wall in all\n", wall);
   const Eigen::MatrixXd sym = 0.5 * (K + K.transpose());
   const double norm = K.norm();
   double asymmetry = 0;
@@ -241,6 +256,8 @@ int permeability_tensor(const std::string& file, const std::vector<std::string>&
                       {"porosity", last.porosity},
                       {"specific_surface_per_m", last.specific_surface},
                       {"kozeny_carman_m2", k_kc},
+                      {"wall_time_s", wall},
+                      {"side_by_side", last.side_by_side},
                       {"runs", runs}};
   if (last.sauter_diameter > 0) {
     j["sauter_diameter_m"] = last.sauter_diameter;

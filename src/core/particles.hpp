@@ -47,42 +47,35 @@ void permute_field(const ExecSpace& space, V& field, const PermView& perm) {
   field = out;
 }
 
+// The fluid state a force pass reads and writes. The particles carry one,
+// the marching's; the steady solver's shared pass over several forcing
+// directions adds one per further direction (solver/steady_solver.hpp).
 template <int D, class MemSpace>
-struct Particles {
+struct FlowField {
   using memory_space = MemSpace;
   using vec_view = Kokkos::View<double* [D], MemSpace>;
   using scalar_view = Kokkos::View<double*, MemSpace>;
 
-  int n = 0;
-  vec_view x;             // position [m], wrapped into the box
-  vec_view v;             // velocity [m/s]; for a solid, the velocity its fluid neighbours see
-  vec_view v_start;       // fluid: velocity at the start of the step; solid: prescribed wall velocity
-  vec_view a;             // acceleration [m/s^2]
-  scalar_view rho;        // density [kg/m^3]
-  scalar_view rho_start;  // density at the start of the step
-  scalar_view drho;       // density rate [kg/m^3/s]; dummy particles: see DummyWallState
-  scalar_view p;          // pressure [Pa]
+  vec_view v;        // velocity [m/s]; for a solid, the velocity its fluid neighbours see
+  vec_view a;        // acceleration [m/s^2]
+  scalar_view rho;   // density [kg/m^3]
+  scalar_view drho;  // density rate [kg/m^3/s]; dummy particles: see DummyWallState
+  scalar_view p;     // pressure [Pa]
   // Derived from rho and p by set_state, so that the pair loops divide less.
   scalar_view inv_rho;      // 1 / rho [m^3/kg]
   scalar_view p_over_rho2;  // p / rho^2 [m^5/(kg s^2)]
-  Kokkos::View<std::uint8_t*, MemSpace> type;
-  Kokkos::View<int*, MemSpace> id;  // index at creation; survives reordering
 
-  Particles() = default;
-  explicit Particles(int count) : n(count) {
-    auto alloc = [](const char* name) { return Kokkos::view_alloc(std::string("poresph::") + name); };
-    x = vec_view(alloc("x"), n);
+  FlowField() = default;
+  // Labels "poresph::<prefix>v" and so on.
+  FlowField(int n, const std::string& prefix) {
+    auto alloc = [&](const char* name) { return Kokkos::view_alloc("poresph::" + prefix + name); };
     v = vec_view(alloc("v"), n);
-    v_start = vec_view(alloc("v_start"), n);
     a = vec_view(alloc("a"), n);
     rho = scalar_view(alloc("rho"), n);
-    rho_start = scalar_view(alloc("rho_start"), n);
     drho = scalar_view(alloc("drho"), n);
     p = scalar_view(alloc("p"), n);
     inv_rho = scalar_view(alloc("inv_rho"), n);
     p_over_rho2 = scalar_view(alloc("p_over_rho2"), n);
-    type = decltype(type)(alloc("type"), n);
-    id = decltype(id)(alloc("id"), n);
   }
 
   // Density and pressure of particle i, with the fields derived from them.
@@ -94,23 +87,56 @@ struct Particles {
   }
 
   std::size_t memory_bytes() const {
-    return bytes_of(x) + bytes_of(v) + bytes_of(v_start) + bytes_of(a) + bytes_of(rho) + bytes_of(rho_start) +
-           bytes_of(drho) + bytes_of(p) + bytes_of(inv_rho) + bytes_of(p_over_rho2) + bytes_of(type) + bytes_of(id);
+    return bytes_of(v) + bytes_of(a) + bytes_of(rho) + bytes_of(drho) + bytes_of(p) + bytes_of(inv_rho) +
+           bytes_of(p_over_rho2);
+  }
+
+  template <class ExecSpace, class PermView>
+  void permute(const ExecSpace& space, const PermView& perm) {
+    permute_field(space, v, perm);
+    permute_field(space, a, perm);
+    permute_field(space, rho, perm);
+    permute_field(space, drho, perm);
+    permute_field(space, p, perm);
+    permute_field(space, inv_rho, perm);
+    permute_field(space, p_over_rho2, perm);
+  }
+};
+
+template <int D, class MemSpace>
+struct Particles : FlowField<D, MemSpace> {
+  using typename FlowField<D, MemSpace>::vec_view;
+  using typename FlowField<D, MemSpace>::scalar_view;
+
+  int n = 0;
+  vec_view x;             // position [m], wrapped into the box
+  vec_view v_start;       // fluid: velocity at the start of the step; solid: prescribed wall velocity
+  scalar_view rho_start;  // density at the start of the step
+  Kokkos::View<std::uint8_t*, MemSpace> type;
+  Kokkos::View<int*, MemSpace> id;  // index at creation; survives reordering
+
+  Particles() = default;
+  explicit Particles(int count) : FlowField<D, MemSpace>(count, ""), n(count) {
+    auto alloc = [](const char* name) { return Kokkos::view_alloc(std::string("poresph::") + name); };
+    x = vec_view(alloc("x"), n);
+    v_start = vec_view(alloc("v_start"), n);
+    rho_start = scalar_view(alloc("rho_start"), n);
+    type = decltype(type)(alloc("type"), n);
+    id = decltype(id)(alloc("id"), n);
+  }
+
+  std::size_t memory_bytes() const {
+    return FlowField<D, MemSpace>::memory_bytes() + bytes_of(x) + bytes_of(v_start) + bytes_of(rho_start) +
+           bytes_of(type) + bytes_of(id);
   }
 
   // Applies old -> new order new_field(i) = old_field(perm(i)) to every field.
   template <class ExecSpace, class PermView>
   void permute(const ExecSpace& space, const PermView& perm) {
+    FlowField<D, MemSpace>::permute(space, perm);
     permute_field(space, x, perm);
-    permute_field(space, v, perm);
     permute_field(space, v_start, perm);
-    permute_field(space, a, perm);
-    permute_field(space, rho, perm);
     permute_field(space, rho_start, perm);
-    permute_field(space, drho, perm);
-    permute_field(space, p, perm);
-    permute_field(space, inv_rho, perm);
-    permute_field(space, p_over_rho2, perm);
     permute_field(space, type, perm);
     permute_field(space, id, perm);
   }

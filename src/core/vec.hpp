@@ -1,5 +1,7 @@
 #pragma once
 // A small fixed-size vector usable in device code (no std:: dependencies).
+// Everything is forced inline: it sits in the pair loops, where GCC's
+// inlining budget otherwise leaves some of it as calls.
 #include "core/compat.hpp"
 
 namespace poresph {
@@ -8,53 +10,52 @@ template <int D>
 struct Vec {
   double c[D];
 
-  KOKKOS_INLINE_FUNCTION double& operator[](int i) { return c[i]; }
-  KOKKOS_INLINE_FUNCTION const double& operator[](int i) const { return c[i]; }
+  KOKKOS_FORCEINLINE_FUNCTION double& operator[](int i) { return c[i]; }
+  KOKKOS_FORCEINLINE_FUNCTION const double& operator[](int i) const { return c[i]; }
 
-  KOKKOS_INLINE_FUNCTION static Vec zero() {
+  KOKKOS_FORCEINLINE_FUNCTION static Vec zero() {
     Vec v;
     for (int d = 0; d < D; ++d) v.c[d] = 0.0;
     return v;
   }
-  KOKKOS_INLINE_FUNCTION Vec& operator+=(const Vec& o) {
+  KOKKOS_FORCEINLINE_FUNCTION Vec& operator+=(const Vec& o) {
     for (int d = 0; d < D; ++d) c[d] += o.c[d];
     return *this;
   }
-  KOKKOS_INLINE_FUNCTION Vec& operator-=(const Vec& o) {
+  KOKKOS_FORCEINLINE_FUNCTION Vec& operator-=(const Vec& o) {
     for (int d = 0; d < D; ++d) c[d] -= o.c[d];
     return *this;
   }
-  KOKKOS_INLINE_FUNCTION Vec& operator*=(double s) {
+  KOKKOS_FORCEINLINE_FUNCTION Vec& operator*=(double s) {
     for (int d = 0; d < D; ++d) c[d] *= s;
     return *this;
   }
 };
 
 template <int D>
-KOKKOS_INLINE_FUNCTION Vec<D> operator+(Vec<D> a, const Vec<D>& b) {
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator+(Vec<D> a, const Vec<D>& b) {
   return a += b;
 }
 template <int D>
-KOKKOS_INLINE_FUNCTION Vec<D> operator-(Vec<D> a, const Vec<D>& b) {
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator-(Vec<D> a, const Vec<D>& b) {
   return a -= b;
 }
 template <int D>
-KOKKOS_INLINE_FUNCTION Vec<D> operator*(double s, Vec<D> a) {
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator*(double s, Vec<D> a) {
   return a *= s;
 }
 template <int D>
-KOKKOS_INLINE_FUNCTION double dot(const Vec<D>& a, const Vec<D>& b) {
+KOKKOS_FORCEINLINE_FUNCTION double dot(const Vec<D>& a, const Vec<D>& b) {
   double s = 0.0;
   for (int d = 0; d < D; ++d) s += a.c[d] * b.c[d];
   return s;
 }
 template <int D>
-KOKKOS_INLINE_FUNCTION double norm2(const Vec<D>& a) {
+KOKKOS_FORCEINLINE_FUNCTION double norm2(const Vec<D>& a) {
   return dot(a, a);
 }
 
-// Row i of an (n x D) View as a Vec, and back. Forced inline: they sit in
-// the pair loops, where GCC's budget otherwise leaves some as calls.
+// Row i of an (n x D) View as a Vec, and back.
 template <int D, class View>
 KOKKOS_FORCEINLINE_FUNCTION Vec<D> load(const View& view, int i) {
   Vec<D> r;

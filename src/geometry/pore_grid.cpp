@@ -208,11 +208,11 @@ struct WindingClusters {
   }
 };
 
-// Percolation along the forced axes (bit mask) and the throat of the
-// first cluster to wind along one: fluid points join in order of decreasing
-// distance to the solid, so the distance at which a winding cluster first
-// forms is the bottleneck of the best path. Seals the fluid of clusters
-// that wind along no forced axis.
+// Percolation along the forced axes (bit mask) and the narrowest of their
+// throats: fluid points join in order of decreasing distance to the solid,
+// so the distance at which a cluster first winds along an axis is the
+// bottleneck of the best path along it. Seals the fluid of clusters that
+// wind along no forced axis.
 void percolate(PoreGrid& g, const std::vector<float>& to_solid, int forced, GeometryReport& r) {
   const long N = g.size();
   float top = 0;
@@ -231,7 +231,6 @@ void percolate(PoreGrid& g, const std::vector<float>& to_solid, int forced, Geom
 
   WindingClusters clusters(N);
   const std::array<long, 3> stride{1, g.n[0], long(g.n[0]) * g.n[1]};
-  bool found = false;
   for (const int p : order) {
     clusters.add(p);
     for (int d = 0; d < g.dim; ++d) {
@@ -246,13 +245,14 @@ void percolate(PoreGrid& g, const std::vector<float>& to_solid, int forced, Geom
         clusters.join(p, static_cast<int>(q), w);
       }
     }
-    if (!found && (clusters.winds[clusters.find(p)] & forced)) {
-      found = true;
+    const int winds = clusters.winds[clusters.find(p)] & forced;
+    if (winds & ~r.winding) {
+      r.winding |= winds;
       r.throat = 2 * std::sqrt(double(to_solid[p])) - 1;
     }
   }
-  r.percolates = found;
-  if (!found) return;
+  r.percolates = r.winding != 0;
+  if (!r.percolates) return;
   for (const int p : order)
     if (!(clusters.winds[clusters.find(p)] & forced)) g.point[p] = GridPoint::Solid, ++r.sealed;
 }
@@ -410,14 +410,16 @@ double kozeny_carman(double porosity, double specific_surface) {
   return specific_surface > 0 ? std::pow(porosity, 3) / (5 * specific_surface * specific_surface) : 0.0;
 }
 
-double memory_estimate(const GeometryReport& r, const Scene& s) {
+double memory_estimate(const GeometryReport& r, const Scene& s, int fields) {
   // Peak resident memory per particle of a marching run, host copies and
   // neighbour list included: 750 B in 3D (perf/image_scale.sh: 749 and 724
   // at 128^3 and 256^3), scaled from the harness's 577 B for 242 B in 2D;
-  // the steady solver adds 2 m + 4 vectors of D + 1 values per particle.
+  // the steady solver adds per field 2 m + 4 vectors of D + 1 values per
+  // particle, and a flow field (2 D + 5 values) for each beyond the first.
   const double per_particle = s.dim == 3 ? 750.0 : 315.0;
   const double steady = s.solver == SolverKind::Steady ? (2.0 * s.anderson_depth + 4) * (s.dim + 1) * 8.0 : 0.0;
-  return (per_particle + steady) * double(r.fluid + r.solid_particles);
+  const double field = (2.0 * s.dim + 5) * 8.0;
+  return (per_particle + fields * steady + (fields - 1) * field) * double(r.fluid + r.solid_particles);
 }
 
 double available_memory() {
@@ -457,15 +459,28 @@ std::vector<std::string> describe(const GeometryReport& r, const Scene& s) {
     add("specific surface: %.6g 1/m (%s)", r.specific_surface,
         r.grains > 0 ? "grain surfaces, pairwise overlaps removed" : "lattice faces, orientation-corrected");
   if (r.axis >= 0) {
-    const char axis = "xyz"[r.axis];
+    // The forced axes, several for a tensor's side-by-side forcings.
+    auto names = [&](int mask) {
+      std::string out;
+      for (int d = 0; d < s.dim; ++d)
+        if (mask & (1 << d)) out += std::string(out.empty() ? "" : ", ") + "xyz"[d];
+      return out;
+    };
+    int forced = 0;
+    for (int d = 0; d < s.dim; ++d)
+      if (s.body_force[d] != 0) forced |= 1 << d;
+    const std::string axes = names(forced);
+    const char* axis = axes.c_str();
     if (!r.percolates) {
-      add("percolation: no fluid path connects the cell to its periodic image along the forcing (%c): k = 0 there",
+      add("percolation: no fluid path connects the cell to its periodic image along the forcing (%s): k = 0 there",
           axis);
     } else {
-      add("percolation along %c: %ld fluid points (%.6g %s) cut off from the percolating pore space, made solid", axis,
+      add("percolation along %s: %ld fluid points (%.6g %s) cut off from the percolating pore space, made solid", axis,
           r.sealed, r.sealed * voxel, unit);
+      if (r.winding != forced)
+        add("percolation: a fluid path along %s only; k = 0 along the other axes", names(r.winding).c_str());
       if (std::isfinite(r.throat)) {
-        add("narrowest throat along %c: %.3g spacings (%.3g m)", axis, r.throat, r.throat * s.dx);
+        add("narrowest throat along %s: %.3g spacings (%.3g m)", axis, r.throat, r.throat * s.dx);
         if (r.throat < minimum_throat)
           add("warning: the narrowest throat is resolved by %.3g spacings, below %g; a spacing of %.3g m would "
               "resolve it by %g",

@@ -33,9 +33,11 @@ struct GeometryReport {
   long sealed = 0;           // fluid points cut off from the percolating pore space, made solid
   int axis = -1;             // the forcing axis (largest component); -1: no forcing
   bool percolates = true;    // the pore space connects the cell to its periodic image along the forcing
+  int winding = 0;           // bit d set when it does so along forced axis d
   // Narrowest throat of the percolating pore space along the forcing, in
   // spacings: 2 r - 1 for the radius r [spacings] of the largest ball (centred
-  // on fluid points, reaching no solid point) that passes through it.
+  // on fluid points, reaching no solid point) that passes through it; with
+  // several forced axes, the narrowest over those that percolate.
   double throat = std::numeric_limits<double>::infinity();
   double porosity_given = -1;   // grains: 1 - their volume (pairwise overlaps once) / cell; image: pore voxels; -1: n/a
   double porosity = 0;          // fluid points / points
@@ -71,8 +73,9 @@ std::vector<std::string> describe(const GeometryReport& report, const Scene& sce
 double kozeny_carman(double porosity, double specific_surface);
 
 // Estimated memory of the run [bytes]: particles and neighbour lists, with
-// the steady solver's history.
-double memory_estimate(const GeometryReport& report, const Scene& scene);
+// the steady solver's history for `fields` forcing directions solved side
+// by side.
+double memory_estimate(const GeometryReport& report, const Scene& scene, int fields = 1);
 
 // Peak memory of build_geometry for a lattice of `points` [bytes]: the grid,
 // a distance map, the sort order and the union-find, 30 B per point.

@@ -82,6 +82,7 @@ struct Scene {
   double residual_tolerance = 1e-2;
   long max_iterations = 5000;
   int anderson_depth = 16;
+  bool side_by_side = true;  // steady solver: several forcings solved together, sharing force passes
   int pseudo_steps = 1;
   double pseudo_sound_speed = 0.0;  // c' [m/s]; 0: nu pi / (longest cell side)
   double t_end = 0.0;               // simulated time [s]

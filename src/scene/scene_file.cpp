@@ -123,6 +123,9 @@ const std::vector<Key>& schema() {
       {"numerics.neighbors", "string", "", "verlet",
        "Neighbour search of the pair loops: verlet (a list, rebuilt when a particle has moved skin/2) or cells."},
       {"numerics.anderson_depth", "integer", "", "16", "Steady solver: Anderson history length m (1 to 32)."},
+      {"numerics.side_by_side", "boolean", "", "true",
+       "Steady solver, poresph tensor: solve the D forcings side by side, one force pass serving all (false: one "
+       "after another, with the memory of one)."},
       {"numerics.pseudo_steps", "integer", "", "1", "Steady solver: pseudo-time steps per fixed-point map."},
       {"numerics.pseudo_sound_speed", "number", "m/s", "nu (pi / L + L / (4 pi K))",
        "Steady solver: sound speed c' of the pseudo-time iteration (changes no steady equation); the default, with L "
@@ -743,6 +746,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     if (s.skin_ratio < 0) r.error("numerics.skin", "expected a value >= 0");
   }
   if (auto n = get("numerics", "reorder")) s.reorder = r.boolean(n, "numerics.reorder");
+  if (auto n = get("numerics", "side_by_side")) s.side_by_side = r.boolean(n, "numerics.side_by_side");
   if (auto n = get("numerics", "traversal"))
     s.traversal = r.choice(n, "numerics.traversal",
                            std::map<std::string, Traversal>{{"team", Traversal::Team}, {"range", Traversal::Range}});

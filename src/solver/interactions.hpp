@@ -20,7 +20,6 @@ struct SphModel {
   WallModel wall;
   double mass;      // per particle [kg]
   double support2;  // (support radius)^2 [m^2]
-  Vec<D> g;         // body force per unit mass [m/s^2]
   bool convection;  // fixed particles: add -(u.grad) u and -u.grad rho
 };
 
@@ -35,8 +34,18 @@ struct KeepPair {
   }
 };
 
+// K flow fields on one set of particles, each driven by its own body force:
+// one for the marching, one per forcing direction in the steady solver's
+// shared pass (the neighbour search and pair geometry are the fields').
+template <int D, class Mem, int K>
+struct FieldSet {
+  FlowField<D, Mem> u[K];
+  Vec<D> g[K];  // body force per unit mass [m/s^2]
+};
+
 // Continuity (eq 4) and momentum (eq 6) for every fluid particle, fused in one
-// pass over the neighbours. WithSolids = false compiles out every wall branch.
+// pass over the neighbours, for each of K fields. WithSolids = false compiles
+// out every wall branch.
 // On fixed particles with model.convection, the Eulerian convective terms in
 // skew-symmetric form, with c_ij = V_j (u_i + u_j) / 2 . grad_i W_ij:
 //   -(u.grad) u_i = -sum_j c_ij u_j,   -(u.grad) rho_i = -sum_j c_ij (rho_j - rho0).
@@ -45,20 +54,25 @@ struct KeepPair {
 // form -sum_j V_j (u_i . grad_i W_ij) (u_j - u_i) did, and at Re ~ 100 that
 // ran away (README "Eulerian option"). Both tend to -(u.grad) f as h -> 0
 // when div u = 0.
-template <int D, class Kernel, class Mem, class Neighbors, bool WithSolids>
+template <int D, class Kernel, class Mem, class Neighbors, bool WithSolids, int K = 1>
 struct DensityMomentum {
   SphModel<D, Kernel> model;
   Neighbors nbrs;
-  Particles<D, Mem> p;
+  Particles<D, Mem> p;  // positions, types, wall velocities
+  FieldSet<D, Mem, K> fields;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, const int cell) const {
     if (WithSolids && p.type(i) != Fluid) return;
     const Vec<D> xi = load<D>(p.x, i);
-    const Vec<D> vi = load<D>(p.v, i);
-    const double inv_rhoi = p.inv_rho(i);
-    const double pi_rho2 = p.p_over_rho2(i);
-    Vec<D> acc = Vec<D>::zero();
-    double drho = 0.0;
+    Vec<D> vi[K], acc[K];
+    double inv_rhoi[K], pi_rho2[K], drho[K];
+    for (int k = 0; k < K; ++k) {
+      vi[k] = load<D>(fields.u[k].v, i);
+      inv_rhoi[k] = fields.u[k].inv_rho(i);
+      pi_rho2[k] = fields.u[k].p_over_rho2(i);
+      acc[k] = Vec<D>::zero();
+      drho[k] = 0.0;
+    }
     nbrs.for_each_neighbor_of(i, cell, [&](const int j) POREPH_INLINE_LAMBDA {
       if (j == i) return;
       const Vec<D> r = model.box.separation(xi, load<D>(p.x, j));
@@ -66,34 +80,40 @@ struct DensityMomentum {
       if (r2 >= model.support2) return;
       const double rij = compat::sqrt(r2);
       const double f = model.kernel.grad_factor(rij);
-      const double inv_rhoj = p.inv_rho(j);
-      const Vec<D> vj = load<D>(p.v, j);
-      const Vec<D> vij = vi - vj;
-      if (model.convection) {
-        const double c = 0.5 * model.mass * inv_rhoj * dot(vi + vj, r) * f;
-        acc -= c * vj;
-        drho -= c * (p.rho(j) - model.eos.rho0);
-      }
-      if (!WithSolids || p.type(j) == Fluid) {
-        drho += model.mass * dot(vij, r) * f;
-        acc -= (model.mass * (pi_rho2 + p.p_over_rho2(j)) * f) * r;
-        acc += model.viscosity.accel(model.mass, inv_rhoi, inv_rhoj, vij, r, r2, f);
-      } else if (model.wall == WallModel::Paper) {
-        // No pressure term and no density coupling: repulsion plus no-slip shear.
-        acc += model.viscosity.accel(model.mass, inv_rhoi, inv_rhoj, vij, r, r2, f);
-        acc += model.repulsion.accel(r, r2);
-      } else {
-        // Dummy particles: extrapolated pressure and mirrored velocity in the
-        // momentum equation, the wall's own velocity in the continuity equation,
-        // plus this particle's share of the dummy's compression (DummyWallState).
-        drho += model.mass * dot(vi - load<D>(p.v_start, j), r) * f;
-        drho += model.kernel.value(rij) * p.drho(j);
-        acc -= (model.mass * (pi_rho2 + p.p_over_rho2(j)) * f) * r;
-        acc += model.viscosity.accel(model.mass, inv_rhoi, inv_rhoj, vij, r, r2, f);
+      const bool fluid_j = !WithSolids || p.type(j) == Fluid;
+      for (int k = 0; k < K; ++k) {
+        const FlowField<D, Mem>& u = fields.u[k];
+        const double inv_rhoj = u.inv_rho(j);
+        const Vec<D> vj = load<D>(u.v, j);
+        const Vec<D> vij = vi[k] - vj;
+        if (model.convection) {
+          const double c = 0.5 * model.mass * inv_rhoj * dot(vi[k] + vj, r) * f;
+          acc[k] -= c * vj;
+          drho[k] -= c * (u.rho(j) - model.eos.rho0);
+        }
+        if (fluid_j) {
+          drho[k] += model.mass * dot(vij, r) * f;
+          acc[k] -= (model.mass * (pi_rho2[k] + u.p_over_rho2(j)) * f) * r;
+          acc[k] += model.viscosity.accel(model.mass, inv_rhoi[k], inv_rhoj, vij, r, r2, f);
+        } else if (model.wall == WallModel::Paper) {
+          // No pressure term and no density coupling: repulsion plus no-slip shear.
+          acc[k] += model.viscosity.accel(model.mass, inv_rhoi[k], inv_rhoj, vij, r, r2, f);
+          acc[k] += model.repulsion.accel(r, r2);
+        } else {
+          // Dummy particles: extrapolated pressure and mirrored velocity in the
+          // momentum equation, the wall's own velocity in the continuity equation,
+          // plus this particle's share of the dummy's compression (DummyWallState).
+          drho[k] += model.mass * dot(vi[k] - load<D>(p.v_start, j), r) * f;
+          drho[k] += model.kernel.value(rij) * u.drho(j);
+          acc[k] -= (model.mass * (pi_rho2[k] + u.p_over_rho2(j)) * f) * r;
+          acc[k] += model.viscosity.accel(model.mass, inv_rhoi[k], inv_rhoj, vij, r, r2, f);
+        }
       }
     });
-    store<D>(p.a, i, acc + model.g);
-    p.drho(i) = drho;
+    for (int k = 0; k < K; ++k) {
+      store<D>(fields.u[k].a, i, acc[k] + fields.g[k]);
+      fields.u[k].drho(i) = drho[k];
+    }
   }
 };
 
@@ -107,18 +127,24 @@ struct DensityMomentum {
 // pressure's weights, to the fluid that sets p_w, drho_k += W_wk Q_w / sum_k
 // W_wk, makes the linearised fluid-dummy coupling conserve energy. Q_w -> 0
 // in the continuum limit (no flux through a wall). drho(w) keeps Q_w / sum W.
-template <int D, class Kernel, class Mem, class Neighbors>
+// For each of K fields.
+template <int D, class Kernel, class Mem, class Neighbors, int K = 1>
 struct DummyWallState {
   SphModel<D, Kernel> model;
   Neighbors nbrs;
   Particles<D, Mem> p;
+  FieldSet<D, Mem, K> fields;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, const int cell) const {
     if (p.type(i) != Solid) return;
     const Vec<D> xi = load<D>(p.x, i);
-    double sum_w = 0.0, sum_pw = 0.0, flux = 0.0;
-    Vec<D> sum_rho_r_w = Vec<D>::zero(), sum_v_w = Vec<D>::zero();
     const Vec<D> v_wall = load<D>(p.v_start, i);
+    double sum_w = 0.0, sum_pw[K], flux[K];
+    Vec<D> sum_rho_r_w[K], sum_v_w[K];
+    for (int k = 0; k < K; ++k) {
+      sum_pw[k] = flux[k] = 0.0;
+      sum_rho_r_w[k] = sum_v_w[k] = Vec<D>::zero();
+    }
     nbrs.for_each_neighbor_of(i, cell, [&](const int j) POREPH_INLINE_LAMBDA {
       if (p.type(j) != Fluid) return;
       const Vec<D> r = model.box.separation(xi, load<D>(p.x, j));
@@ -126,23 +152,30 @@ struct DummyWallState {
       if (r2 >= model.support2) return;
       const double rij = compat::sqrt(r2);
       const double w = model.kernel.value(rij);
+      const double f = model.kernel.grad_factor(rij);
       sum_w += w;
-      sum_pw += p.p(j) * w;
-      sum_rho_r_w += (p.rho(j) * w) * r;
-      const Vec<D> vj = load<D>(p.v, j);
-      sum_v_w += w * vj;
-      flux -= model.mass * dot(vj - v_wall, r) * model.kernel.grad_factor(rij);  // r = x_w - x_k
+      for (int k = 0; k < K; ++k) {
+        const FlowField<D, Mem>& u = fields.u[k];
+        sum_pw[k] += u.p(j) * w;
+        sum_rho_r_w[k] += (u.rho(j) * w) * r;
+        const Vec<D> vj = load<D>(u.v, j);
+        sum_v_w[k] += w * vj;
+        flux[k] -= model.mass * dot(vj - v_wall, r) * f;  // r = x_w - x_k
+      }
     });
-    if (sum_w > 0.0) {
-      p.drho(i) = flux / sum_w;
-      // Tension beyond -p0/2 would map to a near-zero density: clamp it.
-      const double pw = compat::max((sum_pw + dot(model.g, sum_rho_r_w)) / sum_w, -0.5 * model.eos.p0);
-      p.set_state(i, model.eos.density(pw), pw);
-      store<D>(p.v, i, 2.0 * v_wall - (1.0 / sum_w) * sum_v_w);
-    } else {
-      p.drho(i) = 0.0;
-      p.set_state(i, model.eos.rho0, 0.0);
-      store<D>(p.v, i, v_wall);
+    for (int k = 0; k < K; ++k) {
+      const FlowField<D, Mem>& u = fields.u[k];
+      if (sum_w > 0.0) {
+        u.drho(i) = flux[k] / sum_w;
+        // Tension beyond -p0/2 would map to a near-zero density: clamp it.
+        const double pw = compat::max((sum_pw[k] + dot(fields.g[k], sum_rho_r_w[k])) / sum_w, -0.5 * model.eos.p0);
+        u.set_state(i, model.eos.density(pw), pw);
+        store<D>(u.v, i, 2.0 * v_wall - (1.0 / sum_w) * sum_v_w[k]);
+      } else {
+        u.drho(i) = 0.0;
+        u.set_state(i, model.eos.rho0, 0.0);
+        store<D>(u.v, i, v_wall);
+      }
     }
   }
 };

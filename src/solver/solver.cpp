@@ -52,4 +52,21 @@ template class Solver<3, WendlandC2<3>>;
 template class Solver<2, Quintic<2>>;
 template class Solver<3, Quintic<3>>;
 
+// The passes over K = 1 .. D fields (the steady solver's shared pass).
+template void Solver<2, CubicSpline<2>>::evaluate_forces(const FieldSet<2, MemorySpace, 1>&);
+template void Solver<2, WendlandC2<2>>::evaluate_forces(const FieldSet<2, MemorySpace, 1>&);
+template void Solver<2, Quintic<2>>::evaluate_forces(const FieldSet<2, MemorySpace, 1>&);
+template void Solver<2, CubicSpline<2>>::evaluate_forces(const FieldSet<2, MemorySpace, 2>&);
+template void Solver<2, WendlandC2<2>>::evaluate_forces(const FieldSet<2, MemorySpace, 2>&);
+template void Solver<2, Quintic<2>>::evaluate_forces(const FieldSet<2, MemorySpace, 2>&);
+template void Solver<3, CubicSpline<3>>::evaluate_forces(const FieldSet<3, MemorySpace, 1>&);
+template void Solver<3, WendlandC2<3>>::evaluate_forces(const FieldSet<3, MemorySpace, 1>&);
+template void Solver<3, Quintic<3>>::evaluate_forces(const FieldSet<3, MemorySpace, 1>&);
+template void Solver<3, CubicSpline<3>>::evaluate_forces(const FieldSet<3, MemorySpace, 2>&);
+template void Solver<3, WendlandC2<3>>::evaluate_forces(const FieldSet<3, MemorySpace, 2>&);
+template void Solver<3, Quintic<3>>::evaluate_forces(const FieldSet<3, MemorySpace, 2>&);
+template void Solver<3, CubicSpline<3>>::evaluate_forces(const FieldSet<3, MemorySpace, 3>&);
+template void Solver<3, WendlandC2<3>>::evaluate_forces(const FieldSet<3, MemorySpace, 3>&);
+template void Solver<3, Quintic<3>>::evaluate_forces(const FieldSet<3, MemorySpace, 3>&);
+
 }  // namespace poresph

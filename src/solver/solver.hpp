@@ -104,6 +104,12 @@ class Solver {
   // One pass of the pair kernels (wall state, then density and momentum) on
   // the current state, outside stepping; benchmarks time it alone.
   void evaluate_forces();
+  // The same pass over K flow fields at once (fixed particles: the steady
+  // solver's shared pass); their solid rows get the wall state.
+  template <int K>
+  void evaluate_forces(const FieldSet<D, memory_space, K>& fields);
+  // The particles' own field under the scene's body force.
+  FieldSet<D, memory_space, 1> own_field() const { return {{p_}, {g_}}; }
   // The wall pass alone (dummy walls with solids; otherwise nothing).
   void evaluate_wall_state();
   // Bins (and, when enabled, reorders) the particles.
@@ -114,10 +120,12 @@ class Solver {
   template <class F>
   void with_neighbors(F&& f);
   // The pair kernels; a closed gate (a step not taken) makes them return.
-  template <class Neighbors>
-  void evaluate_forces(const Neighbors& nbrs, const StepGate<memory_space>& gate);
-  template <class Neighbors>
-  void evaluate_wall_state(const Neighbors& nbrs, const StepGate<memory_space>& gate);
+  template <class Neighbors, int K>
+  void evaluate_forces(const Neighbors& nbrs, const StepGate<memory_space>& gate,
+                       const FieldSet<D, memory_space, K>& fields);
+  template <class Neighbors, int K>
+  void evaluate_wall_state(const Neighbors& nbrs, const StepGate<memory_space>& gate,
+                           const FieldSet<D, memory_space, K>& fields);
   // Queues one step on the device; it does nothing once the state is no
   // longer Running.
   void enqueue_step(double t_stop);
@@ -130,6 +138,7 @@ class Solver {
   Scene scene_;
   ExecSpace space_;
   SphModel<D, Kernel> model_;
+  Vec<D> g_;  // the scene's body force per unit mass [m/s^2]
   particles_type p_;
   std::unique_ptr<CellList<D, ExecSpace>> cells_;
   VerletList<D, ExecSpace> verlet_;

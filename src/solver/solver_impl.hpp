@@ -54,7 +54,6 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
              scene.wall,
              0.0,
              0.0,
-             Vec<D>::zero(),
              scene.fixed_particles && scene.convection} {
   const double h = model_.kernel.h;
   const double eta2 = scene.eta2_ratio * h * h;
@@ -68,7 +67,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
   model_.repulsion = {scene.lj_strength > 0.0 ? scene.lj_strength : scene.c * scene.c, scene.dx};
   model_.mass = scene.rho0 * std::pow(scene.dx, D);
   model_.support2 = support() * support();
-  for (int d = 0; d < D; ++d) model_.g[d] = scene.body_force[d];
+  for (int d = 0; d < D; ++d) g_[d] = scene.body_force[d];
 
   const Lattice<D> lat = lattice_particles<D>(geometry.grid, scene);
   nfluid_ = lat.fluid;
@@ -161,12 +160,13 @@ void Solver<D, Kernel, ExecSpace>::rebuild_neighbors() {
 }
 
 template <int D, class Kernel, class ExecSpace>
-template <class Neighbors>
-void Solver<D, Kernel, ExecSpace>::evaluate_wall_state(const Neighbors& nbrs, const StepGate<memory_space>& gate) {
+template <class Neighbors, int K>
+void Solver<D, Kernel, ExecSpace>::evaluate_wall_state(const Neighbors& nbrs, const StepGate<memory_space>& gate,
+                                                       const FieldSet<D, memory_space, K>& fields) {
   if (nsolid_ == 0 || model_.wall != WallModel::Dummy) return;
-  using Body = DummyWallState<D, Kernel, memory_space, Neighbors>;
+  using Body = DummyWallState<D, Kernel, memory_space, Neighbors, K>;
   for_each_particle(space_, "poresph::dummy_wall_state", *cells_, scene_.traversal,
-                    Gated<memory_space, Body>{gate, Body{model_, nbrs, p_}});
+                    Gated<memory_space, Body>{gate, Body{model_, nbrs, p_, fields}});
   ++wall_launches_;
 }
 
@@ -181,26 +181,33 @@ void Solver<D, Kernel, ExecSpace>::with_neighbors(F&& f) {
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::evaluate_wall_state() {
-  with_neighbors([this](const auto& nbrs) { evaluate_wall_state(nbrs, StepGate<memory_space>{}); });
+  with_neighbors([this](const auto& nbrs) { evaluate_wall_state(nbrs, StepGate<memory_space>{}, own_field()); });
 }
 
 template <int D, class Kernel, class ExecSpace>
-template <class Neighbors>
-void Solver<D, Kernel, ExecSpace>::evaluate_forces(const Neighbors& nbrs, const StepGate<memory_space>& gate) {
-  evaluate_wall_state(nbrs, gate);
-  using WithSolids = DensityMomentum<D, Kernel, memory_space, Neighbors, true>;
-  using FluidOnly = DensityMomentum<D, Kernel, memory_space, Neighbors, false>;
+template <class Neighbors, int K>
+void Solver<D, Kernel, ExecSpace>::evaluate_forces(const Neighbors& nbrs, const StepGate<memory_space>& gate,
+                                                   const FieldSet<D, memory_space, K>& fields) {
+  evaluate_wall_state(nbrs, gate, fields);
+  using WithSolids = DensityMomentum<D, Kernel, memory_space, Neighbors, true, K>;
+  using FluidOnly = DensityMomentum<D, Kernel, memory_space, Neighbors, false, K>;
   if (nsolid_ > 0)
     for_each_particle(space_, "poresph::density_momentum", *cells_, scene_.traversal,
-                      Gated<memory_space, WithSolids>{gate, WithSolids{model_, nbrs, p_}});
+                      Gated<memory_space, WithSolids>{gate, WithSolids{model_, nbrs, p_, fields}});
   else
     for_each_particle(space_, "poresph::density_momentum", *cells_, scene_.traversal,
-                      Gated<memory_space, FluidOnly>{gate, FluidOnly{model_, nbrs, p_}});
+                      Gated<memory_space, FluidOnly>{gate, FluidOnly{model_, nbrs, p_, fields}});
 }
 
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::evaluate_forces() {
-  with_neighbors([this](const auto& nbrs) { evaluate_forces(nbrs, StepGate<memory_space>{}); });
+  evaluate_forces(own_field());
+}
+
+template <int D, class Kernel, class ExecSpace>
+template <int K>
+void Solver<D, Kernel, ExecSpace>::evaluate_forces(const FieldSet<D, memory_space, K>& fields) {
+  with_neighbors([&](const auto& nbrs) { evaluate_forces(nbrs, StepGate<memory_space>{}, fields); });
 }
 
 template <int D, class Kernel, class ExecSpace>
@@ -230,7 +237,7 @@ void Solver<D, Kernel, ExecSpace>::enqueue_step(double t_stop) {
   Kokkos::parallel_for("poresph::predict", compat::light_weight(Range(space_, 0, p_.n)),
                        PredictHalfStep<D, memory_space>{p_, model_.box, model_.eos, state_, moving});
   const StepGate<memory_space> gate{state_};
-  with_neighbors([&](const auto& nbrs) { evaluate_forces(nbrs, gate); });
+  with_neighbors([&](const auto& nbrs) { evaluate_forces(nbrs, gate, own_field()); });
   Kokkos::parallel_reduce("poresph::correct", compat::light_weight(Range(space_, 0, p_.n)),
                           FinishStep<D, memory_space>{p_, model_.box, model_.eos, state_, moving},
                           StepStatsMax<memory_space>{stats_});

@@ -13,17 +13,21 @@ namespace poresph {
 template <class Mem>
 using StateVector = Kokkos::View<double*, Mem>;
 
-// x <- (v, q) of the particles.
+// The kernels below read the particle types from p and the fluid state from
+// the flow field u (the particles' own or one of the steady solver's).
+
+// x <- (v, q) of the fluid.
 template <int D, class Mem>
 struct GatherState {
   Particles<D, Mem> p;
+  FlowField<D, Mem> u;
   StateVector<Mem> x;
   double q_per_rho;  // q / (rho - rho0) [m^4/(kg s)]
   double rho0;
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     const bool fluid = p.type(i) == Fluid;
-    for (int d = 0; d < D; ++d) x(i * (D + 1) + d) = fluid ? p.v(i, d) : 0.0;
-    x(i * (D + 1) + D) = fluid ? q_per_rho * (p.rho(i) - rho0) : 0.0;
+    for (int d = 0; d < D; ++d) x(i * (D + 1) + d) = fluid ? u.v(i, d) : 0.0;
+    x(i * (D + 1) + D) = fluid ? q_per_rho * (u.rho(i) - rho0) : 0.0;
   }
 };
 
@@ -31,14 +35,15 @@ struct GatherState {
 template <int D, class Mem>
 struct ScatterState {
   Particles<D, Mem> p;
+  FlowField<D, Mem> u;
   StateVector<Mem> x;
   TaitEOS eos;
   double rho_per_q;
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     if (p.type(i) != Fluid) return;
-    for (int d = 0; d < D; ++d) p.v(i, d) = x(i * (D + 1) + d);
+    for (int d = 0; d < D; ++d) u.v(i, d) = x(i * (D + 1) + d);
     const double rho = eos.rho0 + rho_per_q * x(i * (D + 1) + D);
-    p.set_state(i, rho, eos.pressure(rho));
+    u.set_state(i, rho, eos.pressure(rho));
   }
 };
 
@@ -47,11 +52,12 @@ struct ScatterState {
 template <int D, class Mem>
 struct ResidualNorm2 {
   Particles<D, Mem> p;
+  FlowField<D, Mem> u;
   double rate_scale;  // c' / rho0 [m^4/(kg s)]
   KOKKOS_INLINE_FUNCTION void operator()(const int i, double& momentum, double& continuity) const {
     if (p.type(i) != Fluid) return;
-    const double q = rate_scale * p.drho(i);
-    momentum += norm2(load<D>(p.a, i));
+    const double q = rate_scale * u.drho(i);
+    momentum += norm2(load<D>(u.a, i));
     continuity += q * q;
   }
 };
@@ -62,13 +68,14 @@ struct ResidualNorm2 {
 template <int D, class Mem>
 struct PseudoStep {
   Particles<D, Mem> p;
+  FlowField<D, Mem> u;
   StateVector<Mem> x;
   double tau;
   double rate_scale;  // c' / rho0 [m^4/(kg s)]
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     if (p.type(i) != Fluid) return;
-    for (int d = 0; d < D; ++d) x(i * (D + 1) + d) += tau * p.a(i, d);
-    x(i * (D + 1) + D) += tau * rate_scale * p.drho(i);
+    for (int d = 0; d < D; ++d) x(i * (D + 1) + d) += tau * u.a(i, d);
+    x(i * (D + 1) + D) += tau * rate_scale * u.drho(i);
   }
 };
 

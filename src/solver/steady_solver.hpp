@@ -27,12 +27,19 @@
 // which for a linear map is GMRES on (Phi - I); the Tait equation's weak
 // nonlinearity needs no outer Newton loop.
 //
+// Several forcing directions (the permeability tensor) are solved side by
+// side, one flow field and one Anderson history each, their force
+// evaluations in one shared pass over the neighbours while more than one is
+// unconverged (Solver::evaluate_forces over a FieldSet; the pass over 3
+// fields costs about 2.3 single passes, docs/geometry.md).
+//
 // Every vector operation and reduction runs on the device; only the m x m
-// least-squares problem is solved on the host.
+// least-squares problems are solved on the host.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "analysis/flow_stats.hpp"
@@ -86,8 +93,10 @@ class SteadySolver {
   using memory_space = typename ExecSpace::memory_space;
   using History = Kokkos::View<double**, Kokkos::LayoutRight, memory_space>;
 
-  // solver: a fixed-particle Solver; its particles hold the initial iterate.
-  SteadySolver(Solver<D, Kernel, ExecSpace>& solver, const SteadySettings& settings)
+  // solver: a fixed-particle Solver; its particles hold the initial iterate
+  // of every field. One field per body force [m/s^2]: the first in the
+  // particles' own arrays, the others in their own.
+  SteadySolver(Solver<D, Kernel, ExecSpace>& solver, const SteadySettings& settings, const std::vector<Vec<D>>& forces)
       : s_(solver), m_(std::min(settings.depth, max_anderson_depth)), map_steps_(settings.map_steps) {
     const Scene& sc = solver.scene();
     const double nu = sc.mu / sc.rho0;
@@ -106,132 +115,212 @@ class SteadySolver {
     rate_scale_ = c_pseudo_ / sc.rho0;
     // The pseudo step: the marching's viscous and acoustic limits at c'.
     tau_ = std::min(rule.viscous_dt, rule.cfl * rule.h / c_pseudo_);
-    const std::size_t n = static_cast<std::size_t>(solver.particles().n) * (D + 1);
-    x_ = StateVector<memory_space>("poresph::steady_x", n);
-    f_ = StateVector<memory_space>("poresph::steady_f", n);
-    x_prev_ = StateVector<memory_space>("poresph::steady_x_prev", n);
-    f_prev_ = StateVector<memory_space>("poresph::steady_f_prev", n);
-    dx_ = History("poresph::steady_dx", m_, n);
-    df_ = History("poresph::steady_df", m_, n);
-    gram_ = Eigen::MatrixXd::Zero(m_, m_);
-    for (int d = 0; d < D; ++d) g2_ += sc.body_force[d] * sc.body_force[d];
-    gather(x_);
+    const auto& p = solver.particles();
+    const std::size_t n = static_cast<std::size_t>(p.n) * (D + 1);
+    for (std::size_t k = 0; k < forces.size(); ++k) {
+      Field f;
+      const std::string tag = "poresph::steady" + std::to_string(k) + "_";
+      if (k == 0) {
+        f.u = p;
+      } else {
+        f.u = FlowField<D, memory_space>(p.n, "steady" + std::to_string(k) + "_");
+        Kokkos::deep_copy(s_.space(), f.u.v, p.v);
+        Kokkos::deep_copy(s_.space(), f.u.rho, p.rho);
+        Kokkos::deep_copy(s_.space(), f.u.p, p.p);
+        Kokkos::deep_copy(s_.space(), f.u.inv_rho, p.inv_rho);
+        Kokkos::deep_copy(s_.space(), f.u.p_over_rho2, p.p_over_rho2);
+      }
+      f.g = forces[k];
+      for (int d = 0; d < D; ++d) f.g2 += f.g[d] * f.g[d];
+      for (int d = 0; d < D; ++d) f.along[d] = f.g2 > 0 ? f.g[d] / std::sqrt(f.g2) : 0.0;
+      f.x = StateVector<memory_space>(tag + "x", n);
+      f.f = StateVector<memory_space>(tag + "f", n);
+      f.x_prev = StateVector<memory_space>(tag + "x_prev", n);
+      f.f_prev = StateVector<memory_space>(tag + "f_prev", n);
+      f.dx = History(tag + "dx", m_, n);
+      f.df = History(tag + "df", m_, n);
+      f.gram = Eigen::MatrixXd::Zero(m_, m_);
+      Kokkos::parallel_for("poresph::gather_state", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, p.n),
+                           GatherState<D, memory_space>{p, f.u, f.x, q_per_rho_, sc.rho0});
+      fields_.push_back(f);
+    }
   }
 
   double pseudo_step() const { return tau_; }
   double pseudo_sound_speed() const { return c_pseudo_; }
-  // Bytes per particle of the solver's vectors: (2 m + 4) state vectors.
-  std::size_t bytes_per_particle() const { return (2 * m_ + 4) * (D + 1) * sizeof(double); }
+  int fields() const { return static_cast<int>(fields_.size()); }
+  // Bytes per particle of the solver's vectors, all fields: (2 m + 4) state
+  // vectors each, and a flow field for each beyond the first.
+  std::size_t bytes_per_particle() const {
+    const std::size_t extra = (2 * D + 5) * sizeof(double);
+    return fields_.size() * (2 * m_ + 4) * (D + 1) * sizeof(double) + (fields_.size() - 1) * extra;
+  }
+  // Shared force passes so far (one per evaluation of all active fields).
+  long passes() const { return passes_; }
 
-  // One iteration: measures the current iterate x_k (residual, U_s along the
-  // unit vector `along`), evaluates Phi(x_k) and moves to x_{k+1}.
-  SteadyIteration iterate(const Vec<D>& along) {
-    SteadyIteration it;
-    it.iteration = k_;
-    scatter_and_evaluate(x_);
+  // Field k takes no further part in the iterations; its last measured
+  // iterate stays for finish(k).
+  void retire(int k) { fields_[k].active = false; }
+  bool active(int k) const { return fields_[k].active; }
+
+  // One iteration of every active field: measures its current iterate x_k
+  // (residual, U_s along its force), evaluates Phi(x_k) and moves to
+  // x_{k+1}. Entry k is field k's (unchanged for a retired field).
+  const std::vector<SteadyIteration>& iterate() {
+    last_.resize(fields_.size());
+    std::vector<int> on;
+    for (int k = 0; k < fields(); ++k)
+      if (fields_[k].active) on.push_back(k);
+    scatter_and_evaluate(on, [](Field& f) { return f.x; });
+    for (int k : on) measure(fields_[k], last_[k]);
+    // f_k = Phi(x_k) - x_k, from the forces just evaluated at x_k.
+    for (int k : on) Kokkos::deep_copy(s_.space(), fields_[k].f, fields_[k].x);
+    for (int step = 0; step < map_steps_; ++step) {
+      if (step > 0) scatter_and_evaluate(on, [](Field& f) { return f.f; });
+      for (int k : on)
+        Kokkos::parallel_for(
+            "poresph::pseudo_step", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, s_.particles().n),
+            PseudoStep<D, memory_space>{s_.particles(), fields_[k].u, fields_[k].f, tau_, rate_scale_});
+    }
+    for (int k : on)
+      if (last_[k].finite) anderson(fields_[k]);
+    return last_;
+  }
+
+  // Leaves field k's last measured iterate x_k in the particles' own arrays,
+  // with its forces (and wall state) evaluated under its body force.
+  void finish(int k) {
+    const Field& f = fields_[k];
+    Kokkos::parallel_for(
+        "poresph::scatter_state", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, s_.particles().n),
+        ScatterState<D, memory_space>{s_.particles(), s_.particles(), f.x_prev, s_.model().eos, 1.0 / q_per_rho_});
+    s_.evaluate_forces(FieldSet<D, memory_space, 1>{{s_.particles()}, {f.g}});
+  }
+
+ private:
+  struct Sample {
+    double superficial, residual, estimate;
+  };
+  struct Field {
+    FlowField<D, memory_space> u;
+    Vec<D> g = Vec<D>::zero(), along = Vec<D>::zero();  // body force [m/s^2] and its unit vector
+    double g2 = 0.0;
+    StateVector<memory_space> x, f, x_prev, f_prev;
+    History dx, df;
+    Eigen::MatrixXd gram;
+    long k = 0, evaluations = 0;
+    bool active = true;
+    std::vector<Sample> history;  // every iterate's
+  };
+
+  static double inf() { return std::numeric_limits<double>::infinity(); }
+
+  // Scatters the vector which(field) of every field in `on` into its flow
+  // field and evaluates their forces in one pass.
+  template <class Which>
+  void scatter_and_evaluate(const std::vector<int>& on, Which which) {
+    for (int k : on) {
+      Field& f = fields_[k];
+      Kokkos::parallel_for(
+          "poresph::scatter_state", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, s_.particles().n),
+          ScatterState<D, memory_space>{s_.particles(), f.u, which(f), s_.model().eos, 1.0 / q_per_rho_});
+      ++f.evaluations;
+    }
+    evaluate<1>(on);
+    ++passes_;
+  }
+
+  // The shared pass over the fields in `on`, K of them.
+  template <int K>
+  void evaluate(const std::vector<int>& on) {
+    if (static_cast<int>(on.size()) != K) {
+      if constexpr (K < D) evaluate<K + 1>(on);
+      return;
+    }
+    FieldSet<D, memory_space, K> set;
+    for (int j = 0; j < K; ++j) set.u[j] = fields_[on[j]].u, set.g[j] = fields_[on[j]].g;
+    s_.evaluate_forces(set);
+  }
+
+  // The residual and U_s of field f's current iterate, and the estimated
+  // error of U_s over a window of W = 2 m iterations: the change of U_s
+  // across it, continued geometrically at the residual's rate across it,
+  // rho = r_k / r_{k-W}, so |U_k - U_{k-W}| rho / (1 - rho), and at least the
+  // largest swing of U_s within it (Krylov iterates are not monotone);
+  // reported as the largest such value over the last W iterations, since
+  // one window's rate can be far off.
+  void measure(Field& f, SteadyIteration& it) {
+    it = SteadyIteration{};
+    it.iteration = f.k;
     double mom2 = 0.0, cont2 = 0.0;
     Kokkos::parallel_reduce("poresph::steady_residual", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, s_.particles().n),
-                            ResidualNorm2<D, memory_space>{s_.particles(), rate_scale_}, mom2, cont2);
-    const double scale = s_.fluid_count() * (g2_ > 0 ? g2_ : 1.0);
+                            ResidualNorm2<D, memory_space>{s_.particles(), f.u, rate_scale_}, mom2, cont2);
+    const double scale = s_.fluid_count() * (f.g2 > 0 ? f.g2 : 1.0);
     it.momentum_residual = std::sqrt(mom2 / scale);
     it.continuity_residual = std::sqrt(cont2 / scale);
     it.relative_residual = std::sqrt((mom2 + cont2) / scale);
     it.finite = std::isfinite(it.relative_residual);
-    const FlowStats flow = measure_flow<D>(s_.space(), s_.particles(), s_.model().mass, s_.box().volume());
-    for (int d = 0; d < D; ++d) it.superficial += flow.superficial[d] * along[d];
-    // The error estimate over a window of W = 2 m iterations: the change of
-    // U_s across it, continued geometrically at the residual's rate across it,
-    // rho = r_k / r_{k-W}, so |U_k - U_{k-W}| rho / (1 - rho), and at least
-    // the largest swing of U_s within it (Krylov iterates are not monotone);
-    // reported as the largest such value over the last W iterations, since
-    // one window's rate can be far off.
+    const FlowStats flow = measure_flow<D>(s_.space(), s_.particles(), f.u, s_.model().mass, s_.box().volume());
+    for (int d = 0; d < D; ++d) it.superficial += flow.superficial[d] * f.along[d];
     const std::size_t window = 2 * static_cast<std::size_t>(m_);
     double estimate = inf();
-    if (history_.size() >= window) {
-      const Sample& then = history_[history_.size() - window];
+    if (f.history.size() >= window) {
+      const Sample& then = f.history[f.history.size() - window];
       const double rho = it.relative_residual / then.residual;
       if (rho < 1.0) {
         estimate = std::abs(it.superficial - then.superficial) * rho / (1.0 - rho);
-        for (std::size_t j = history_.size() - window; j < history_.size(); ++j)
-          estimate = std::max(estimate, std::abs(history_[j].superficial - it.superficial));
+        for (std::size_t j = f.history.size() - window; j < f.history.size(); ++j)
+          estimate = std::max(estimate, std::abs(f.history[j].superficial - it.superficial));
       }
     }
-    history_.push_back({it.superficial, it.relative_residual, estimate});
+    f.history.push_back({it.superficial, it.relative_residual, estimate});
     it.error_estimate = 0.0;
-    for (std::size_t j = history_.size() - std::min(window, history_.size()); j < history_.size(); ++j)
-      it.error_estimate = std::max(it.error_estimate, history_[j].estimate);
-    if (history_.size() < 2 * window) it.error_estimate = inf();
-    it.evaluations = evaluations_;
-    if (!it.finite) return it;
+    for (std::size_t j = f.history.size() - std::min(window, f.history.size()); j < f.history.size(); ++j)
+      it.error_estimate = std::max(it.error_estimate, f.history[j].estimate);
+    if (f.history.size() < 2 * window) it.error_estimate = inf();
+    it.evaluations = f.evaluations;
+  }
 
-    // f_k = Phi(x_k) - x_k, from the forces just evaluated at x_k.
-    Kokkos::deep_copy(s_.space(), f_, x_);
-    for (int step = 0; step < map_steps_; ++step) {
-      if (step > 0) scatter_and_evaluate(f_);
-      Kokkos::parallel_for("poresph::pseudo_step", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, s_.particles().n),
-                           PseudoStep<D, memory_space>{s_.particles(), f_, tau_, rate_scale_});
+  // f.f <- f.f - f.x (from Phi(x_k)), the newest differences replacing the
+  // oldest, and the Anderson step to x_{k+1}.
+  void anderson(Field& f) {
+    const auto& space = s_.space();
+    combine(space, f.f, 1.0, f.f, -1.0, f.x);
+    const int na = static_cast<int>(std::min<long>(f.k, m_));
+    if (f.k > 0) {
+      const int slot = static_cast<int>((f.k - 1) % m_);
+      StateVector<memory_space> dxs = Kokkos::subview(f.dx, slot, Kokkos::ALL);
+      StateVector<memory_space> dfs = Kokkos::subview(f.df, slot, Kokkos::ALL);
+      combine(space, dxs, 1.0, f.x, -1.0, f.x_prev);
+      combine(space, dfs, 1.0, f.f, -1.0, f.f_prev);
+      for (int j = 0; j < na; ++j)
+        f.gram(slot, j) = f.gram(j, slot) = dot(space, dfs, Kokkos::subview(f.df, j, Kokkos::ALL));
     }
-    combine(s_.space(), f_, 1.0, f_, -1.0, x_);
-
-    // The newest differences replace the oldest.
-    if (k_ > 0) {
-      const int slot = static_cast<int>((k_ - 1) % m_);
-      StateVector<memory_space> dxs = Kokkos::subview(dx_, slot, Kokkos::ALL);
-      StateVector<memory_space> dfs = Kokkos::subview(df_, slot, Kokkos::ALL);
-      combine(s_.space(), dxs, 1.0, x_, -1.0, x_prev_);
-      combine(s_.space(), dfs, 1.0, f_, -1.0, f_prev_);
-      for (int j = 0; j < active(); ++j)
-        gram_(slot, j) = gram_(j, slot) = dot(s_.space(), dfs, Kokkos::subview(df_, j, Kokkos::ALL));
-    }
-    Kokkos::deep_copy(s_.space(), x_prev_, x_);
-    Kokkos::deep_copy(s_.space(), f_prev_, f_);
-    const int na = active();
+    Kokkos::deep_copy(space, f.x_prev, f.x);
+    Kokkos::deep_copy(space, f.f_prev, f.f);
     AndersonCoefficients c{};
     if (na > 0) {
       Eigen::VectorXd b(na);
-      for (int j = 0; j < na; ++j) b(j) = dot(s_.space(), Kokkos::subview(df_, j, Kokkos::ALL), f_);
+      for (int j = 0; j < na; ++j) b(j) = dot(space, Kokkos::subview(f.df, j, Kokkos::ALL), f.f);
       // A relative ridge of 1e-12 on the normal equations: without it the
       // nearly dependent history of the 2D case at 48 per diameter
       // stagnated (residual 2.6e-3 after 5000 iterations; 1347 with it).
-      Eigen::MatrixXd g = gram_.topLeftCorner(na, na);
+      Eigen::MatrixXd g = f.gram.topLeftCorner(na, na);
       g.diagonal().array() += 1e-12 * g.diagonal().maxCoeff();
       const Eigen::VectorXd gamma = g.completeOrthogonalDecomposition().solve(b);
       for (int j = 0; j < na; ++j) c.gamma[j] = std::isfinite(gamma(j)) ? gamma(j) : 0.0;
     }
-    Kokkos::parallel_for("poresph::anderson_update", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, x_.extent(0)),
-                         AndersonUpdate<memory_space>{x_, f_, dx_, df_, c, na});
-    ++k_;
-    return it;
-  }
-
-  // Leaves the last measured iterate x_k in the particles, forces evaluated.
-  void finish() { scatter_and_evaluate(x_prev_); }
-
- private:
-  static double inf() { return std::numeric_limits<double>::infinity(); }
-  int active() const { return static_cast<int>(std::min<long>(k_, m_)); }
-  void gather(const StateVector<memory_space>& x) {
-    Kokkos::parallel_for("poresph::gather_state", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, s_.particles().n),
-                         GatherState<D, memory_space>{s_.particles(), x, q_per_rho_, s_.scene().rho0});
-  }
-  void scatter_and_evaluate(const StateVector<memory_space>& x) {
-    Kokkos::parallel_for("poresph::scatter_state", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, s_.particles().n),
-                         ScatterState<D, memory_space>{s_.particles(), x, s_.model().eos, 1.0 / q_per_rho_});
-    s_.evaluate_forces();
-    ++evaluations_;
+    Kokkos::parallel_for("poresph::anderson_update", Kokkos::RangePolicy<ExecSpace>(space, 0, f.x.extent(0)),
+                         AndersonUpdate<memory_space>{f.x, f.f, f.dx, f.df, c, na});
+    ++f.k;
   }
 
   Solver<D, Kernel, ExecSpace>& s_;
   int m_, map_steps_;
-  double c_pseudo_ = 0.0, q_per_rho_ = 0.0, rate_scale_ = 0.0, tau_ = 0.0, g2_ = 0.0;
-  long k_ = 0, evaluations_ = 0;
-  StateVector<memory_space> x_, f_, x_prev_, f_prev_;
-  History dx_, df_;
-  Eigen::MatrixXd gram_;
-  struct Sample {
-    double superficial, residual, estimate;
-  };
-  std::vector<Sample> history_;  // every iterate's
+  double c_pseudo_ = 0.0, q_per_rho_ = 0.0, rate_scale_ = 0.0, tau_ = 0.0;
+  long passes_ = 0;
+  std::vector<Field> fields_;
+  std::vector<SteadyIteration> last_;
 };
 
 }  // namespace poresph

@@ -318,6 +318,12 @@ solver = "steady"
     print("oblique array tensor [m^2]:\n", k, "\nasymmetry", t["asymmetry"])
     check(abs(k[0, 1]) > 1e-2 * k.trace() / 2, f"oblique: off-diagonal {k[0, 1] / (k.trace() / 2):.3f} of the mean diagonal")
     check(t["asymmetry"] < 1e-2, f"oblique: asymmetry {t['asymmetry']:.1e} below 1 %")
+    # Side by side (one force pass for both fields, the default) against one
+    # after another: the same arithmetic per field, so the same tensor.
+    one = tensor(oblique, "tensor_oblique_one", ["--set", "numerics.side_by_side=false"])
+    diff = np.abs(np.array(one["k_m2"]) - k).max() / np.abs(k).max()
+    check(t["side_by_side"] == 2 and one["side_by_side"] == 1, "oblique: solved side by side, then one after another")
+    check(diff <= 1e-12, f"oblique: side by side equals one after another ({diff:.1e} of max |k|)")
 
 
 def exact():

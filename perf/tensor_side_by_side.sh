@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # poresph tensor with its forcings side by side (one force pass for all
 # fields, the default) against one after another (numerics.side_by_side =
-# false), on a 2D rectangular array (its axes converge at very different
+# false), on the 2D rectangular array (its axes converge at very different
 # rates), the BCC case and the 300-sphere packing at porosity 0.4. Wall
 # times of the whole command, each pair in one invocation. Run alone on the
 # machine (timings).
@@ -11,25 +11,6 @@ cd "$(dirname "$0")/.."
 exe=${1:-build/openmp/src/poresph} out=${2:-runs/tensor-side-by-side}
 export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
 mkdir -p "$out"
-cat > "$out/rect-2d.toml" <<'TOML'
-[scene]
-name = "rect-2d"
-dimension = 2
-[cell]
-size = [0.002, 0.001]
-[[grain]]
-diameter = 0.0006
-[resolution]
-spacing = 0.00005
-[forcing]
-body_force = [0.0, -9.8]
-[fluid]
-sound_speed = 10.0
-[numerics]
-particles = "fixed"
-[run]
-solver = "steady"
-TOML
 row() {  # scene
   local name t0 t1 t2
   name=$(basename "$1" .toml)
@@ -54,6 +35,6 @@ PY
 }
 echo "| case | particles | evaluations per axis | shared passes | side by side [s] | one after another [s] | ratio | max dk / max k |"
 echo "|---|---|---|---|---|---|---|---|"
-row "$out/rect-2d.toml"
+row cases/rectangle-2d.toml
 row cases/bcc-3d-0.3.toml
 row cases/pack-3d-0.4.toml

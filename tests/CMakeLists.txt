@@ -195,6 +195,13 @@ foreach(media ${_media})
   add_test(NAME ${POREPH_BACKEND}.media.${media}
            COMMAND /usr/bin/python3 ${CLI_DIR}/real_media.py ${POREPH_EXE} ${RUNS}/media_${media} ${media})
 endforeach()
+# Faults (tests/cli/faults.py): bad command lines, a second run into a busy
+# output directory, --overwrite, a full disk (a file-size limit), SIGINT and
+# SIGTERM mid-run, JSON that parses.
+foreach(fault options directory disk signals json)
+  add_test(NAME ${POREPH_BACKEND}.faults.${fault}
+           COMMAND /usr/bin/python3 ${CLI_DIR}/faults.py ${POREPH_EXE} ${RUNS}/faults_${fault} ${fault})
+endforeach()
 # The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
 add_test(NAME ${POREPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${POREPH_EXE}

@@ -1,6 +1,16 @@
 // poresph command line: run a scene, list the scene keys.
+//
+// Exit codes: 0 done; 1 internal error; 2 bad input (scene, command line,
+// output directory, memory); 3 unstable run; 4 a write failed (full disk);
+// 5 steady solver not converged.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
+#include <string>
+#include <vector>
 
 #include "analysis/references.hpp"
 #include "app/run.hpp"
@@ -10,11 +20,75 @@
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
 
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean --x?)" for an unknown option near a known one of `app`'s.
+std::string suggestion(const CLI::App& app, const std::vector<std::string>& args) {
+  std::vector<std::string> known;
+  std::vector<const CLI::App*> apps{&app};
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) apps.push_back(sub);
+  for (const CLI::App* a : apps)
+    for (const CLI::Option* o : a->get_options())
+      for (const auto& name : o->get_lnames()) known.push_back("--" + name);
+  for (const auto& arg : args) {
+    const std::string option = arg.substr(0, arg.find('='));
+    if (option.rfind("--", 0) != 0 || std::find(known.begin(), known.end(), option) != known.end()) continue;
+    std::string best;
+    std::size_t distance = 3;
+    for (const auto& k : known)
+      if (const std::size_t d = edit_distance(option, k); d < distance) distance = d, best = k;
+    if (!best.empty()) return " (did you mean " + best + "?)";
+  }
+  return "";
+}
+
+}  // namespace
+
 int main(int argc, char* argv[]) {
+  // A full disk (or a file-size limit) fails writes with an error instead of
+  // killing the process, so the run can say so (exit 4).
+  std::signal(SIGXFSZ, SIG_IGN);
+  // Kokkos' own options go to Kokkos, the thread count under the spelling
+  // this Kokkos knows; everything else is poresph's and must parse.
+  std::vector<std::string> args, kokkos_args{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg.rfind("--kokkos-", 0) != 0) {
+      args.push_back(arg);
+      continue;
+    }
+    for (const char* spelling : {"--kokkos-num-threads=", "--kokkos-threads="}) {
+      const std::string prefix = spelling;
+      if (arg.rfind(prefix, 0) != 0) continue;
+      const std::string value = arg.substr(prefix.size());
+      char* end = nullptr;
+      const long n = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || n < 1 || n > 4096) {
+        std::fprintf(stderr, "poresph: %s: expected a thread count of at least 1, got '%s'\n", spelling, value.c_str());
+        return 2;
+      }
+      arg = std::string(poresph::compat::threads_option()) + "=" + std::to_string(n);
+    }
+    kokkos_args.push_back(arg);
+  }
   CLI::App app{
       "poresph: permeability of porous media by SPH at the grain level (Kokkos).\n"
       "Kokkos options (--kokkos-num-threads=N, ...) are passed through to Kokkos."};
-  app.allow_extras();  // Kokkos' own arguments
   app.require_subcommand(1);
   app.set_version_flag("--version", "poresph " + poresph::version());
 
@@ -26,7 +100,6 @@ int main(int argc, char* argv[]) {
   run->add_option("--set", overrides, "Override a scene key, e.g. --set run.end_time=0.1 (repeatable)");
   run->add_flag("--overwrite", opt.overwrite, "Replace the files of an existing output directory");
   run->add_flag("-q,--quiet", opt.quiet, "No progress line");
-  run->allow_extras();
 
   std::vector<double> forces{0.61, 1.23, 2.45, 4.9, 9.8};
   auto* perm = app.add_subcommand("permeability", "Darcy fit: run a case at several body forces, fit U_s against F");
@@ -40,13 +113,13 @@ int main(int argc, char* argv[]) {
   conv->add_option("--solvers", solver_names, "march and/or steady (default: the scene's run.solver)")
       ->delimiter(',')
       ->check(CLI::IsMember({"march", "steady"}));
-  auto* tensor = app.add_subcommand("tensor", "Permeability tensor: one run per axis, written to tensor.json");
+  auto* tensor = app.add_subcommand(
+      "tensor", "Permeability tensor: one forcing per axis, solved side by side, written to tensor.json");
   tensor->add_option("case", opt.scene_file, "Scene file (TOML)")->required();
   for (auto* sub : {perm, conv, tensor}) {
     sub->add_option("-o,--output", opt.output, "Output directory (default: runs/<scene name>-<command>)");
     sub->add_option("--set", overrides, "Override a scene key (repeatable)");
     sub->add_flag("--overwrite", opt.overwrite, "Replace the files of an existing output directory");
-    sub->allow_extras();
   }
 
   auto* keys = app.add_subcommand("keys", "Print the reference of every scene-file key (Markdown)");
@@ -55,7 +128,19 @@ int main(int argc, char* argv[]) {
   check->add_option("case", check_file, "Scene file (TOML)")->required();
   check->add_option("--set", overrides, "Override a scene key (repeatable)");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "poresph: %s%s (poresph --help)\n", e.what(), suggestion(app, args).c_str());
+    return 2;
+  }
 
   if (*keys) {
     std::fputs(poresph::scene_key_reference().c_str(), stdout);
@@ -74,13 +159,17 @@ int main(int argc, char* argv[]) {
     }
     if (opt.output.empty())
       opt.output = "runs/" + scene.name + (*perm ? "-permeability" : *conv ? "-convergence" : *tensor ? "-tensor" : "");
-    poresph::compat::initialize(argc, argv);
+    std::vector<char*> kargv;
+    for (auto& a : kokkos_args) kargv.push_back(a.data());
+    int kargc = static_cast<int>(kargv.size());
+    poresph::compat::initialize(kargc, kargv.data());
+    poresph::install_stop_handlers();
     int status = 0;
     try {
       if (*perm)
         status = poresph::darcy_fit(scene, forces, opt);
       else if (*tensor)
-        status = poresph::permeability_tensor(file, overrides, opt);
+        status = poresph::permeability_tensor(scene, opt);
       else if (*conv) {
         std::vector<poresph::SolverKind> solvers;
         for (const auto& name : solver_names)
@@ -97,8 +186,16 @@ int main(int argc, char* argv[]) {
     return status;
   } catch (const poresph::SceneError& e) {
     std::fprintf(stderr, "poresph: %s\n", e.what());
+  } catch (const poresph::WriteError& e) {
+    std::fprintf(stderr, "poresph: %s\n", e.what());
+    return 4;
   } catch (const poresph::OutputError& e) {
     std::fprintf(stderr, "poresph: %s\n", e.what());
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "poresph: out of memory; coarsen the lattice (resolution.spacing or image.coarsen)\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "poresph: internal error: %s\n", e.what());
+    return 1;
   }
   return 2;
 }

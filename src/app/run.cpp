@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "analysis/flow_stats.hpp"
@@ -24,6 +26,21 @@ namespace poresph {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t stop_signal = 0;
+
+void request_stop(int signal) {
+  stop_signal = signal;
+  std::signal(signal, SIG_DFL);  // a second one kills
+}
+
+// Marks a run stopped by a signal.
+void interrupted(RunResult& result, std::string& diagnosis) {
+  result.status = "interrupted";
+  result.exit_code = 128 + stop_signal;
+  diagnosis = std::string("interrupted by signal ") + (stop_signal == SIGINT ? "SIGINT" : "SIGTERM") +
+              "; the output holds the state reached";
+}
 
 template <class SolverT>
 SnapshotData snapshot(const SolverT& solver) {
@@ -49,25 +66,6 @@ SnapshotData snapshot(const SolverT& solver) {
     s.id.push_back(id(i));
   }
   return s;
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
-}
-
-// A JSON number, or null for a non-finite value (the state of a run stopped
-// for non-finite values).
-std::string json_number(double x) {
-  if (!std::isfinite(x)) return "null";
-  std::ostringstream o;
-  o.precision(10);
-  o << x;
-  return o.str();
 }
 
 // What a grain scene's permeability is compared with: porosities, the
@@ -165,6 +163,10 @@ Geometry checked_geometry(const Scene& s, bool print) {
   }
   Geometry geometry = build_geometry(s, kernel_support(s));
   const GeometryReport& r = geometry.report;
+  // One [[grain]] that vanished would be compared with its exact reference.
+  if (s.solids.size() == 1 && r.vanished_grains == 1)
+    throw SceneError(s.origin + ": key 'grain[0].diameter': the grain holds no lattice point at spacing " +
+                     format_number(s.dx) + " m; refine resolution.spacing");
   if (print)
     for (const auto& line : describe(r, s))
       std::printf("%s%s\n", line.rfind("warning:", 0) == 0 ? "" : "  ", line.c_str());
@@ -203,6 +205,7 @@ struct SteadyReport {
 struct Outcome {
   RunResult result;  // status and exit code
   std::string diagnosis;
+  std::string warning;                          // a result that is not an answer
   FlowStats stats;                              // of the final state
   double superficial = 0.0;                     // the steady U_s along the forcing [m/s]
   const SteadyReport* steady_report = nullptr;  // the steady solver's
@@ -266,102 +269,136 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
   result.sauter_diameter = geo.sauter_diameter;
   const double k_kozeny = kozeny_carman(geo.porosity, geo.specific_surface);
 
-  std::ostringstream j;
-  j.precision(10);
-  j << "{\n  \"status\": " << json_string(result.status) << ",\n";
-  if (!diagnosis.empty()) j << "  \"diagnosis\": " << json_string(diagnosis) << ",\n";
-  j << "  \"poresph_version\": \"" << version() << "\",\n  \"kokkos_version\": \"" << compat::version_string()
-    << "\",\n  \"backend\": " << json_string(backend_description()) << ",\n  \"scene\": {\n"
-    << "    \"file\": " << json_string(opt.scene_file) << ", \"name\": " << json_string(s.name)
-    << ", \"dimension\": " << D << ",\n    \"cell_size_m\": [" << s.box[0] << ", " << s.box[1]
-    << (D == 3 ? ", " + std::to_string(s.box[2]) : std::string()) << "], \"spacing_m\": " << s.dx
-    << ",\n    \"density_kg_per_m3\": " << s.rho0 << ", \"viscosity_Pa_s\": " << s.mu
-    << ", \"sound_speed_m_per_s\": " << s.c << ", \"sound_speed_auto\": " << (s.sound_speed_auto ? "true" : "false")
-    << ",\n    \"body_force_m_per_s2\": [" << s.body_force[0] << ", " << s.body_force[1] << ", " << s.body_force[2]
-    << "],\n    \"kernel\": \"" << to_string(s.kernel) << "\", \"h_over_dx\": " << s.h_ratio << ", \"wall_model\": \""
-    << to_string(s.wall) << "\", \"viscosity\": \"" << to_string(s.viscosity) << "\",\n    \"cfl\": " << s.cfl
-    << ", \"viscous_number\": " << solver.viscous_number() << ", \"force_number\": " << s.force_number
-    << ", \"density_bound\": " << s.density_bound << ", \"solver\": " << json_string(steady_solver ? "steady" : "march")
-    << ", \"end_time_s\": " << s.t_end << ", \"steady_tolerance\": " << s.steady_tolerance
-    << ", \"steady_window_s\": " << (o.march ? o.march->window() : 0.0)
-    << ", \"steady_method\": " << json_string(s.steady_method) << ",\n    \"particles\": \""
-    << (!s.fixed_particles ? "moving"
-        : s.convection     ? "eulerian"
-                           : "fixed")
-    << "\", \"grain_volume\": \"" << (s.matched_grain_volume ? "matched" : "inside")
-    << "\", \"viscous_constant\": " << solver.model().viscosity.coeff / (2 * s.mu)
-    << ", \"eta2_over_h2\": " << s.eta2_ratio
-    << ", \"repulsion_strength_m2_per_s2\": " << solver.model().repulsion.strength << ", \"skin\": " << s.skin_ratio
-    << ", \"reorder\": " << (s.reorder ? "true" : "false") << ", \"traversal\": \""
-    << (s.traversal == Traversal::Team ? "team" : "range") << "\", \"neighbors\": \""
-    << (s.neighbors == NeighborSearch::Verlet ? "verlet" : "cells")
-    << "\",\n    \"initial\": " << json_string(s.initial) << ", \"initial_amplitude_m_per_s\": " << s.initial_amplitude
-    << ", \"max_steps\": " << s.max_steps << ", \"guard_interval\": " << s.guard_interval
-    << ", \"sample_interval_s\": " << o.sample_interval << ", \"snapshot_interval_s\": " << s.snapshot_interval
-    << ", \"plane_velocities\": " << (o.planes ? "true" : "false") << ",\n    \"solids\": [";
-  for (std::size_t i = 0; i < s.solids.size(); ++i) {
-    const auto& sp = s.solids[i];
-    j << (i ? ", " : "") << "{";
+  using json = nlohmann::ordered_json;  // keys in the order written
+  auto vec = [](const std::array<double, 3>& v, int n) { return std::vector<double>(v.begin(), v.begin() + n); };
+  json solids = json::array();
+  for (const auto& sp : s.solids) {
     if (sp.kind == SolidSpec::Sphere)
-      j << "\"grain\": true, \"diameter_m\": " << sp.diameter << ", \"centre_m\": [" << sp.centre[0] << ", "
-        << sp.centre[1] << ", " << sp.centre[2] << "]";
+      solids.push_back({{"grain", true}, {"diameter_m", sp.diameter}, {"centre_m", vec(sp.centre, 3)}});
     else
-      j << "\"wall_axis\": " << sp.axis << ", \"from_m\": " << sp.lo << ", \"to_m\": " << sp.hi
-        << ", \"velocity_m_per_s\": [" << sp.velocity[0] << ", " << sp.velocity[1] << ", " << sp.velocity[2] << "]";
-    j << "}";
+      solids.push_back(
+          {{"wall_axis", sp.axis}, {"from_m", sp.lo}, {"to_m", sp.hi}, {"velocity_m_per_s", vec(sp.velocity, 3)}});
   }
-  j << "]";
-  if (s.image) j << ", \"image_points\": [" << s.image->n[0] << ", " << s.image->n[1] << ", " << s.image->n[2] << "]";
-  j << "\n  },\n"
-    << "  \"particles\": {\"fluid\": " << solver.fluid_count() << ", \"solid\": " << solver.solid_count()
-    << ", \"solid_points_left_out\": " << geo.solid - geo.solid_particles
-    << "},\n  \"geometry\": {\"lattice_points\": " << geo.points << ", \"porosity\": " << geo.porosity
-    << ", \"porosity_given\": " << json_number(geo.porosity_given >= 0 ? geo.porosity_given : NAN)
-    << ", \"sealed_points\": " << geo.sealed << ", \"narrowest_throat_spacings\": " << json_number(geo.throat)
-    << ", \"specific_surface_per_m\": " << geo.specific_surface << ", \"grains\": " << geo.grains
-    << ", \"mean_diameter_m\": " << geo.mean_diameter << ", \"sauter_diameter_m\": " << geo.sauter_diameter
-    << ", \"narrowest_gap_m\": " << json_number(geo.narrowest_gap) << ", \"build_time_s\": " << geo.seconds
-    << "},\n  \"steps\": " << result.steps << ", \"simulated_time_s\": " << result.simulated_time
-    << ", \"wall_time_s\": " << result.wall_time << ", \"loop_time_s\": " << result.loop_time
-    << ", \"particle_steps_per_s\": " << throughput << ", \"neighbour_rebuilds\": " << solver.rebuilds()
-    << ", \"state_readbacks\": " << solver.syncs()
-    << ",\n  \"final\": {\"kinetic_energy_J\": " << json_number(stats.kinetic_energy)
-    << ", \"max_density_deviation\": " << json_number(solver.last_step().density_deviation)
-    << ", \"mean_velocity_m_per_s\": [" << json_number(stats.mean[0]) << ", " << json_number(stats.mean[1]) << ", "
-    << json_number(stats.mean[2]) << "], \"superficial_velocity_m_per_s\": [" << json_number(stats.superficial[0])
-    << ", " << json_number(stats.superficial[1]) << ", " << json_number(stats.superficial[2]) << "]}";
+  json scene = {{"file", opt.scene_file},
+                {"name", s.name},
+                {"dimension", D},
+                {"cell_size_m", vec(s.box, D)},
+                {"spacing_m", s.dx},
+                {"density_kg_per_m3", s.rho0},
+                {"viscosity_Pa_s", s.mu},
+                {"sound_speed_m_per_s", s.c},
+                {"sound_speed_auto", s.sound_speed_auto},
+                {"body_force_m_per_s2", vec(s.body_force, 3)},
+                {"kernel", to_string(s.kernel)},
+                {"h_over_dx", s.h_ratio},
+                {"wall_model", to_string(s.wall)},
+                {"viscosity", to_string(s.viscosity)},
+                {"cfl", s.cfl},
+                {"viscous_number", solver.viscous_number()},
+                {"force_number", s.force_number},
+                {"density_bound", s.density_bound},
+                {"solver", steady_solver ? "steady" : "march"},
+                {"end_time_s", s.t_end},
+                {"steady_tolerance", s.steady_tolerance},
+                {"steady_window_s", o.march ? o.march->window() : 0.0},
+                {"steady_method", s.steady_method},
+                {"particles", !s.fixed_particles ? "moving"
+                              : s.convection     ? "eulerian"
+                                                 : "fixed"},
+                {"grain_volume", s.matched_grain_volume ? "matched" : "inside"},
+                {"viscous_constant", solver.model().viscosity.coeff / (2 * s.mu)},
+                {"eta2_over_h2", s.eta2_ratio},
+                {"repulsion_strength_m2_per_s2", solver.model().repulsion.strength},
+                {"skin", s.skin_ratio},
+                {"reorder", s.reorder},
+                {"traversal", s.traversal == Traversal::Team ? "team" : "range"},
+                {"neighbors", s.neighbors == NeighborSearch::Verlet ? "verlet" : "cells"},
+                {"initial", s.initial},
+                {"initial_amplitude_m_per_s", s.initial_amplitude},
+                {"max_steps", s.max_steps},
+                {"guard_interval", s.guard_interval},
+                {"sample_interval_s", o.sample_interval},
+                {"snapshot_interval_s", s.snapshot_interval},
+                {"plane_velocities", o.planes},
+                {"solids", solids}};
+  if (s.image) scene["image_points"] = std::vector<int>(s.image->n.begin(), s.image->n.end());
+  // Non-finite numbers (a run stopped for them) are written as null.
+  json j = {{"status", result.status}};
+  if (!diagnosis.empty()) j["diagnosis"] = diagnosis;
+  if (!o.warning.empty()) j["warning"] = o.warning;
+  j.update({{"poresph_version", version()},
+            {"kokkos_version", compat::version_string()},
+            {"backend", backend_description()},
+            {"scene", scene},
+            {"particles",
+             {{"fluid", solver.fluid_count()},
+              {"solid", solver.solid_count()},
+              {"solid_points_left_out", geo.solid - geo.solid_particles}}},
+            {"geometry",
+             {{"lattice_points", geo.points},
+              {"porosity", geo.porosity},
+              {"porosity_given", geo.porosity_given >= 0 ? json(geo.porosity_given) : json(nullptr)},
+              {"sealed_points", geo.sealed},
+              {"narrowest_throat_spacings", geo.throat},
+              {"specific_surface_per_m", geo.specific_surface},
+              {"grains", geo.grains},
+              {"mean_diameter_m", geo.mean_diameter},
+              {"sauter_diameter_m", geo.sauter_diameter},
+              {"narrowest_gap_m", geo.narrowest_gap},
+              {"build_time_s", geo.seconds}}},
+            {"steps", result.steps},
+            {"simulated_time_s", result.simulated_time},
+            {"wall_time_s", result.wall_time},
+            {"loop_time_s", result.loop_time},
+            {"particle_steps_per_s", throughput},
+            {"neighbour_rebuilds", solver.rebuilds()},
+            {"state_readbacks", solver.syncs()},
+            {"final",
+             {{"kinetic_energy_J", stats.kinetic_energy},
+              {"max_density_deviation", solver.last_step().density_deviation},
+              {"mean_velocity_m_per_s", vec(stats.mean, 3)},
+              {"superficial_velocity_m_per_s", vec(stats.superficial, 3)}}}});
   if (steady_solver)
-    j << ",\n  \"steady_solver\": {\"converged\": " << (report.converged ? "true" : "false")
-      << ", \"iterations\": " << report.last.iteration << ", \"force_evaluations\": " << report.last.evaluations
-      << ", \"relative_residual\": " << json_number(report.last.relative_residual)
-      << ", \"superficial_velocity_m_per_s\": " << json_number(report.last.superficial)
-      << ", \"error_estimate_m_per_s\": " << json_number(report.last.error_estimate)
-      << ", \"residual_tolerance\": " << s.residual_tolerance << ", \"pseudo_dt_s\": " << report.pseudo_dt
-      << ", \"pseudo_sound_speed_m_per_s\": " << report.pseudo_sound_speed << ", \"pseudo_steps\": " << s.pseudo_steps
-      << ", \"anderson_depth\": " << s.anderson_depth << ", \"side_by_side\": " << report.side_by_side
-      << ", \"force_passes\": " << report.passes << ", \"krylov_bytes_per_particle\": " << report.bytes_per_particle
-      << "}";
+    j["steady_solver"] = {{"converged", report.converged},
+                          {"iterations", report.last.iteration},
+                          {"force_evaluations", report.last.evaluations},
+                          {"relative_residual", report.last.relative_residual},
+                          {"superficial_velocity_m_per_s", report.last.superficial},
+                          {"error_estimate_m_per_s", report.last.error_estimate},
+                          {"residual_tolerance", s.residual_tolerance},
+                          {"pseudo_dt_s", report.pseudo_dt},
+                          {"pseudo_sound_speed_m_per_s", report.pseudo_sound_speed},
+                          {"pseudo_steps", s.pseudo_steps},
+                          {"anderson_depth", s.anderson_depth},
+                          {"side_by_side", report.side_by_side},
+                          {"force_passes", report.passes},
+                          {"krylov_bytes_per_particle", report.bytes_per_particle}};
   if (o.march && o.march->fit().valid)
-    j << ",\n  \"steady_fit\": {\"u_inf_m_per_s\": " << o.march->fit().u_inf
-      << ", \"sigma_m_per_s\": " << o.march->fit().sigma << ", \"tau_s\": " << o.march->fit().tau << "}";
+    j["steady_fit"] = {{"u_inf_m_per_s", o.march->fit().u_inf},
+                       {"sigma_m_per_s", o.march->fit().sigma},
+                       {"tau_s", o.march->fit().tau}};
   if (k.available) {
-    j << ",\n  \"permeability\": {\"k_darcy_m2\": " << result.k << ", \"k_interstitial_m2\": " << k_interstitial
-      << ", \"superficial_velocity_m_per_s\": " << result.superficial << ", \"solid_fraction\": " << k.solid_fraction
-      << ", \"porosity_nominal\": " << k.porosity_nominal << ", \"porosity_discrete\": " << k.porosity_discrete
-      << ", \"reynolds\": " << k.reynolds << ", \"tortuosity\": " << result.tortuosity
-      << ", \"kozeny_carman_m2\": " << k_kozeny;
-    if (geo.sauter_diameter > 0) j << ", \"k_over_d2\": " << result.k / (geo.sauter_diameter * geo.sauter_diameter);
+    json perm = {{"k_darcy_m2", result.k},
+                 {"k_interstitial_m2", k_interstitial},
+                 {"superficial_velocity_m_per_s", result.superficial},
+                 {"solid_fraction", k.solid_fraction},
+                 {"porosity_nominal", k.porosity_nominal},
+                 {"porosity_discrete", k.porosity_discrete},
+                 {"reynolds", k.reynolds},
+                 {"tortuosity", result.tortuosity},
+                 {"kozeny_carman_m2", k_kozeny}};
+    if (geo.sauter_diameter > 0) perm["k_over_d2"] = result.k / (geo.sauter_diameter * geo.sauter_diameter);
     if (k.reference.k > 0)
-      j << ", \"reference_m2\": " << k.reference.k << ", \"reference_source\": " << json_string(k.reference.source)
-        << ", \"relative_error\": " << result.k / k.reference.k - 1
-        << ", \"discrete_solid_fraction\": " << k.discrete_solid_fraction;
+      perm.update({{"reference_m2", k.reference.k},
+                   {"reference_source", k.reference.source},
+                   {"relative_error", result.k / k.reference.k - 1},
+                   {"discrete_solid_fraction", k.discrete_solid_fraction}});
     if (k.reference_discrete > 0)
-      j << ", \"reference_discrete_m2\": " << k.reference_discrete
-        << ", \"relative_error_discrete\": " << result.k / k.reference_discrete - 1;
-    j << "}";
+      perm.update({{"reference_discrete_m2", k.reference_discrete},
+                   {"relative_error_discrete", result.k / k.reference_discrete - 1}});
+    j["permeability"] = perm;
   }
-  j << "\n}\n";
-  out.write_atomic("result.json", j.str());
+  out.write_atomic("result.json", j.dump(2) + "\n");
 
   if (opt.summary) {
     std::printf("poresph %s: %s on %s\n", s.name.c_str(), result.status.c_str(), backend_description().c_str());
@@ -401,6 +438,7 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
       std::printf("  note: Re = %.3g above 1: inertia is not negligible, the flow has left the Darcy regime%s\n",
                   k.reynolds,
                   s.fixed_particles && !s.convection ? " (and fixed particles drop the convective term)" : "");
+    if (!o.warning.empty()) std::printf("  warning: %s\n", o.warning.c_str());
     if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
     std::printf("  output: %s\n", out.path().c_str());
   }
@@ -483,7 +521,8 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   std::string diagnosis;
   const auto loop_start = Clock::now();
   try {
-    while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps)) {
+    while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps) &&
+           !stop_signal) {
       if (solver.time() >= next_sample * (1 - 1e-12)) {
         sample();
         next_sample += sample_dt;
@@ -513,6 +552,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
     }
     if (result.status != "steady") sample();
     if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
+    if (stop_signal) interrupted(result, diagnosis);
   } catch (const InstabilityError& e) {
     result.status = "unstable";
     diagnosis = e.what();
@@ -533,6 +573,11 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   o.superficial = fitted                   ? steady.fit().u_inf
                   : s.steady_tolerance > 0 ? steady.window_mean()
                                            : (g > 0 ? along(stats.superficial) : 0.0);
+  if (result.exit_code == 0 && result.status != "steady" && g > 0)
+    o.warning = s.steady_tolerance > 0 ? "not steady to run.steady_tolerance = " + format_number(s.steady_tolerance) +
+                                             " by the end (run.end_time or run.max_steps): k is not converged"
+                                       : "no steady state was asked for (run.steady_tolerance unset): k is the last "
+                                         "sample's, not a converged answer";
   o.march = &steady;
   o.sample_interval = sample_dt;
   o.planes = planes;
@@ -555,7 +600,7 @@ std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Sc
   const double tolerance = s.steady_tolerance > 0 ? s.steady_tolerance : 1e-3;
   auto last_progress = Clock::now();
   int open = n;
-  for (long k = 0; k < s.max_iterations && open > 0; ++k) {
+  for (long k = 0; k < s.max_iterations && open > 0 && !stop_signal; ++k) {
     const std::vector<SteadyIteration>& its = steady.iterate();
     for (int f = 0; f < n; ++f) {
       if (!steady.active(f)) continue;
@@ -650,13 +695,14 @@ std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>&
       o.stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, solver.box().volume());
       o.result.status = reports[j].converged ? "steady" : "not converged";
       if (!reports[j].converged) o.result.exit_code = 5, o.diagnosis = reports[j].diagnosis;
+      if (!reports[j].converged && stop_signal) interrupted(o.result, o.diagnosis);
       // A steady state past the density bound is no weakly compressible answer.
       const double deviation = max_density_deviation<D>(solver);
       if (reports[j].converged && deviation > s.density_bound) {
         o.result.status = "unstable";
         o.result.exit_code = 3;
-        o.diagnosis = "steady state with density deviation " + std::to_string(deviation) +
-                      " beyond the bound density_bound = " + std::to_string(s.density_bound) +
+        o.diagnosis = "steady state with density deviation " + format_number(deviation) +
+                      " beyond the bound density_bound = " + format_number(s.density_bound) +
                       sound_speed_hint(s, max_speed<D>(solver), deviation);
       }
       double g = 0.0, u = 0.0;
@@ -749,6 +795,11 @@ std::vector<RunResult> run_dim(const Scene& s, const std::vector<Forcing>& f) {
 
 std::vector<RunResult> run_forcings(const Scene& s, const std::vector<Forcing>& forcings) {
   return s.dim == 2 ? run_dim<2>(s, forcings) : run_dim<3>(s, forcings);
+}
+
+void install_stop_handlers() {
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
 }
 
 RunResult run_scene(const Scene& s, const RunOptions& o) { return run_forcings(s, {{s.body_force, o}})[0]; }

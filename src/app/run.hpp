@@ -17,8 +17,8 @@ struct RunOptions {
 
 // What a finished run measured (along the body force where one is set).
 struct RunResult {
-  int exit_code = 0;   // 0 completed, 3 stopped unstable, 5 steady solver not converged
-  std::string status;  // completed, steady, unstable, not converged
+  int exit_code = 0;   // 0 completed, 3 stopped unstable, 5 steady solver not converged, 128 + signal interrupted
+  std::string status;  // completed, steady, unstable, not converged, interrupted, no percolation
   long steps = 0;
   long force_evaluations = 0;   // one per marching step; the steady solver's count
   int side_by_side = 1;         // forcings the steady solver solved together with this one
@@ -58,6 +58,12 @@ Geometry checked_geometry(const Scene& scene, bool print);
 // Runs a scene to its end time or steady state, writing output; throws
 // SceneError/OutputError on bad input.
 RunResult run_scene(const Scene& scene, const RunOptions& options);
+
+// SIGINT and SIGTERM ask a run to stop: it finishes its current batch of
+// steps or iteration, writes its time series and result.json with status
+// "interrupted", and returns exit code 128 + the signal (130, 143). A second
+// signal kills at once.
+void install_stop_handlers();
 
 // One body force of a run and where its output goes.
 struct Forcing {

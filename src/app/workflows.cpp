@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "geometry/pore_grid.hpp"
 #include "io/output.hpp"
@@ -21,6 +20,13 @@ Scene with_steady_stop(Scene s) {
   return s;
 }
 
+// A sub-run that did not finish: one line naming it, and its exit code.
+int sub_run_failed(const RunResult& r, const RunOptions& sub) {
+  std::fprintf(stderr, "poresph: the run in %s ended %s (exit %d); see its result.json\n", sub.output.c_str(),
+               r.status.c_str(), r.exit_code);
+  return r.exit_code;
+}
+
 RunOptions sub_run(const RunOptions& o, const std::string& name) {
   RunOptions r = o;
   r.output = o.output + "/" + name;
@@ -32,11 +38,18 @@ RunOptions sub_run(const RunOptions& o, const std::string& name) {
 }  // namespace
 
 int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOptions& opt) {
-  OutputDir out(opt.output, opt.overwrite);
   double g = 0.0;
   for (double f : base.body_force) g += f * f;
   g = std::sqrt(g);
   if (g == 0) throw SceneError(opt.scene_file + ": key 'forcing.body_force': the Darcy fit needs a forcing direction");
+  for (std::size_t i = 0; i < forces.size(); ++i) {
+    if (!(forces[i] > 0) || !std::isfinite(forces[i]))
+      throw SceneError("--forces: expected positive body-force magnitudes [m/s^2], got " + std::to_string(forces[i]));
+    for (std::size_t j = 0; j < i; ++j)
+      if (forces[j] == forces[i]) throw SceneError("--forces: " + std::to_string(forces[i]) + " is listed twice");
+  }
+  if (forces.size() < 2) throw SceneError("--forces: the fit needs at least two forces");
+  OutputDir out(opt.output, opt.overwrite);
   std::vector<RunResult> runs;
   for (double f : forces) {
     Scene s = with_steady_stop(base);
@@ -44,7 +57,7 @@ int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOpt
     char name[64];
     std::snprintf(name, sizeof name, "F_%g", f);
     runs.push_back(run_scene(s, sub_run(opt, name)));
-    if (runs.back().exit_code != 0) return runs.back().exit_code;
+    if (runs.back().exit_code != 0) return sub_run_failed(runs.back(), sub_run(opt, name));
   }
   // Least squares through the origin: U_s = slope * F.
   const int n = static_cast<int>(runs.size());
@@ -73,14 +86,15 @@ int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOpt
                 100 * (k / runs[0].reference - 1));
   if (nonlinear)
     std::printf("  warning: the points leave the linear (Darcy) regime (deviation above 2 %% or Re above 1)\n");
-  std::ostringstream j;
-  j.precision(10);
-  j << "{\"scene\": \"" << base.name << "\", \"slope_s\": " << slope << ", \"k_m2\": " << k
-    << ", \"k_darcy\": " << k / 9.869233e-13 << ", \"relative_residual\": " << residual
-    << ", \"reference_m2\": " << runs[0].reference
-    << ", \"relative_error\": " << (runs[0].reference > 0 ? k / runs[0].reference - 1 : 0.0)
-    << ", \"linear\": " << (nonlinear ? "false" : "true") << "}\n";
-  out.write_atomic("permeability.json", j.str());
+  const nlohmann::ordered_json j = {{"scene", base.name},
+                                    {"slope_s", slope},
+                                    {"k_m2", k},
+                                    {"k_darcy", k / 9.869233e-13},
+                                    {"relative_residual", residual},
+                                    {"reference_m2", runs[0].reference},
+                                    {"relative_error", runs[0].reference > 0 ? k / runs[0].reference - 1 : 0.0},
+                                    {"linear", !nonlinear}};
+  out.write_atomic("permeability.json", j.dump(2) + "\n");
   return 0;
 }
 
@@ -90,6 +104,14 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
   for (const auto& s : base.solids)
     if (s.kind == SolidSpec::Sphere && !grain) grain = &s;
   if (!grain) throw SceneError(opt.scene_file + ": key 'grain': the resolution study needs a [[grain]]");
+  for (std::size_t i = 0; i < per_diameter.size(); ++i) {
+    if (per_diameter[i] < 2)
+      throw SceneError("--per-diameter: expected at least 2 particles per diameter, got " +
+                       std::to_string(per_diameter[i]));
+    for (std::size_t j = 0; j < i; ++j)
+      if (per_diameter[j] == per_diameter[i])
+        throw SceneError("--per-diameter: " + std::to_string(per_diameter[i]) + " is listed twice");
+  }
   OutputDir out(opt.output, opt.overwrite);
   for (SolverKind kind : solvers)
     if (kind == SolverKind::Steady && !(base.fixed_particles && !base.convection))
@@ -110,8 +132,12 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
         if (sp.kind == SolidSpec::Sphere)
           for (int d = 0; d < s.dim; ++d) sp.centre[d] *= s.box[d] / base.box[d];
       validate_scene(s, opt.scene_file + " at per_diameter " + std::to_string(n));
-      const RunResult r = run_scene(s, sub_run(opt, std::string(solver) + "_D_over_dx_" + std::to_string(n)));
-      if (r.exit_code != 0) return r.exit_code;
+      const RunOptions sub = sub_run(opt, std::string(solver) + "_D_over_dx_" + std::to_string(n));
+      const RunResult r = run_scene(s, sub);
+      if (r.exit_code != 0) {
+        csv.close();  // the rows finished so far
+        return sub_run_failed(r, sub);
+      }
       const double err = r.reference > 0 ? r.k / r.reference - 1 : 0.0;
       const double err_d = r.reference_discrete > 0 ? r.k / r.reference_discrete - 1 : 0.0;
       // No discretised reference past touching spheres (the grain's particles
@@ -141,10 +167,10 @@ void print_matrix(const char* title, const Eigen::MatrixXd& k, double unit) {
   }
 }
 
-nlohmann::json rows(const Eigen::MatrixXd& m) {
-  nlohmann::json out = nlohmann::json::array();
+nlohmann::ordered_json rows(const Eigen::MatrixXd& m) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (int i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
     for (int j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
     out.push_back(row);
   }
@@ -153,8 +179,8 @@ nlohmann::json rows(const Eigen::MatrixXd& m) {
 
 }  // namespace
 
-int permeability_tensor(const std::string& file, const std::vector<std::string>& overrides, const RunOptions& opt) {
-  const Scene base = load_scene(file, overrides);
+int permeability_tensor(const Scene& base, const RunOptions& opt) {
+  const std::string& file = opt.scene_file;
   const int D = base.dim;
   double g = 0.0;
   for (double f : base.body_force) g += f * f;
@@ -176,23 +202,19 @@ int permeability_tensor(const std::string& file, const std::vector<std::string>&
   const std::vector<RunResult> results = run_forcings(scene, forcings);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(D, D);
-  nlohmann::json runs = nlohmann::json::array();
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   RunResult last;
   for (int j = 0; j < D; ++j) {
     const RunResult& r = results[j];
     const std::string axis(1, "xyz"[j]);
-    nlohmann::json run = {{"axis", axis}, {"output", forcings[j].options.output}};
+    nlohmann::ordered_json run = {{"axis", axis}, {"output", forcings[j].options.output}};
     if (r.status == "no percolation") {
       std::printf("  %s: no percolating path, k_i%s = 0\n", axis.c_str(), axis.c_str());
       run["percolates"] = false;
       runs.push_back(run);
       continue;
     }
-    if (r.exit_code != 0) {
-      std::fprintf(stderr, "poresph: tensor: the run along %s ended %s (%s/result.json)\n", axis.c_str(),
-                   r.status.c_str(), forcings[j].options.output.c_str());
-      return r.exit_code;
-    }
+    if (r.exit_code != 0) return sub_run_failed(r, forcings[j].options);
     last = r;
     for (int i = 0; i < D; ++i) K(i, j) = base.mu * r.superficial_vector[i] / (base.rho0 * g);
     std::printf("  %s: U_s along it %.6g m/s, %ld force evaluations, tortuosity %.4g\n", axis.c_str(),
@@ -238,27 +260,27 @@ int permeability_tensor(const std::string& file, const std::vector<std::string>&
                 last.sauter_diameter);
   std::printf("\n");
 
-  nlohmann::json principal = nlohmann::json::array();
+  nlohmann::ordered_json principal = nlohmann::ordered_json::array();
   for (int i = D - 1; i >= 0; --i) {
     std::vector<double> dir(D);
     for (int d = 0; d < D; ++d) dir[d] = eig.eigenvectors()(d, i);
     principal.push_back({{"k_m2", eig.eigenvalues()(i)}, {"direction", dir}});
   }
-  nlohmann::json j = {{"scene", base.name},
-                      {"file", file},
-                      {"body_force_magnitude_m_per_s2", g},
-                      {"k_m2", rows(K)},
-                      {"k_darcy", rows(K / darcy)},
-                      {"k_millidarcy", rows(K / (1e-3 * darcy))},
-                      {"symmetric_m2", rows(sym)},
-                      {"principal", principal},
-                      {"asymmetry", asymmetry},
-                      {"porosity", last.porosity},
-                      {"specific_surface_per_m", last.specific_surface},
-                      {"kozeny_carman_m2", k_kc},
-                      {"wall_time_s", wall},
-                      {"side_by_side", last.side_by_side},
-                      {"runs", runs}};
+  nlohmann::ordered_json j = {{"scene", base.name},
+                              {"file", file},
+                              {"body_force_magnitude_m_per_s2", g},
+                              {"k_m2", rows(K)},
+                              {"k_darcy", rows(K / darcy)},
+                              {"k_millidarcy", rows(K / (1e-3 * darcy))},
+                              {"symmetric_m2", rows(sym)},
+                              {"principal", principal},
+                              {"asymmetry", asymmetry},
+                              {"porosity", last.porosity},
+                              {"specific_surface_per_m", last.specific_surface},
+                              {"kozeny_carman_m2", k_kc},
+                              {"wall_time_s", wall},
+                              {"side_by_side", last.side_by_side},
+                              {"runs", runs}};
   if (last.sauter_diameter > 0) {
     j["sauter_diameter_m"] = last.sauter_diameter;
     j["k_over_d2"] = k_mean / std::pow(last.sauter_diameter, 2);

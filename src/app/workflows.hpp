@@ -18,12 +18,12 @@ int darcy_fit(const Scene& scene, const std::vector<double>& forces, const RunOp
 int resolution_study(const Scene& scene, const std::vector<int>& per_diameter, const std::vector<SolverKind>& solvers,
                      const RunOptions& options);
 
-// The D x D permeability tensor: one run per axis with the scene's body-force
-// magnitude along it, k_ij = mu U_s,i / (rho0 F) from run j. Prints it in m^2,
-// darcy and millidarcy with its symmetric part, principal values and
-// directions and asymmetry, and writes tensor.json. An axis along which no
-// fluid path percolates gets a zero column. `overrides` are the --set ones.
-int permeability_tensor(const std::string& scene_file, const std::vector<std::string>& overrides,
-                        const RunOptions& options);
+// The D x D permeability tensor: the scene's body-force magnitude along each
+// axis j, the D forcings solved side by side (run_forcings), k_ij = mu U_s,i
+// / (rho0 F) from forcing j. Prints it in m^2, darcy and millidarcy with its
+// symmetric part, principal values and directions and asymmetry, and writes
+// tensor.json. An axis along which no fluid path percolates gets a zero
+// column.
+int permeability_tensor(const Scene& scene, const RunOptions& options);
 
 }  // namespace poresph

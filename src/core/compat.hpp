@@ -78,6 +78,10 @@ namespace compat {
 // (InitializationSettings appeared in 3.7; argc/argv works everywhere).
 inline void initialize(int& argc, char* argv[]) { Kokkos::initialize(argc, argv); }
 
+// The thread-count option this Kokkos knows: --kokkos-num-threads from 3.7
+// (Kokkos PR 5111), --kokkos-threads before (dropped in 4.3).
+inline const char* threads_option() { return KOKKOS_VERSION >= 30700 ? "--kokkos-num-threads" : "--kokkos-threads"; }
+
 // KOKKOS_VERSION is major*10000 + minor*100 + patch in every supported version.
 inline std::string version_string() {
   const int v = KOKKOS_VERSION;

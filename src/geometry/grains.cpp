@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/format.hpp"
+
 namespace poresph {
 
 std::vector<Grain> read_grain_file(const std::string& path, int dim) {
@@ -43,7 +45,7 @@ std::vector<Grain> read_grain_file(const std::string& path, int dim) {
     g.diameter = values[dim];
     for (double v : values)
       if (!std::isfinite(v)) throw GrainError(where + "non-finite value");
-    if (!(g.diameter > 0)) throw GrainError(where + "expected a positive diameter, got " + std::to_string(g.diameter));
+    if (!(g.diameter > 0)) throw GrainError(where + "expected a positive diameter, got " + format_number(g.diameter));
     grains.push_back(g);
   }
   if (grains.empty()) throw GrainError(path + ": no grain in the file");
@@ -100,8 +102,8 @@ double touching_fraction(const LatticePreset& p) {
 double lattice_constant_for(const LatticePreset& p, double diameter, double solid_fraction) {
   const double c_max = touching_fraction(p);
   if (!(solid_fraction > 0) || solid_fraction > c_max * (1 + 1e-4))
-    throw GrainError("expected a solid fraction in (0, " + std::to_string(c_max) + "] for the " + p.name +
-                     " array (grains touch at the maximum), got " + std::to_string(solid_fraction));
+    throw GrainError("expected a solid fraction in (0, " + format_number(c_max) + "] for the " + p.name +
+                     " array (grains touch at the maximum), got " + format_number(solid_fraction));
   const double c = std::min(solid_fraction, c_max);
   return std::pow(p.per_cell * grain_measure(p.dim, diameter) / (c * cell_measure(p, 1.0)), 1.0 / p.dim);
 }

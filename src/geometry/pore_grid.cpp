@@ -82,7 +82,8 @@ double volume_matched_radius(const PoreGrid& g, const std::array<double, 3>& box
   return best_cut;
 }
 
-PoreGrid tag(const Scene& s) {
+// `vanished`: grains with no lattice point inside.
+PoreGrid tag(const Scene& s, long& vanished) {
   PoreGrid g;
   g.dim = s.dim;
   g.dx = s.dx;
@@ -98,9 +99,11 @@ PoreGrid tag(const Scene& s) {
     if (sp.kind == SolidSpec::Sphere) {
       Ball ball{sp.centre, 0.5 * sp.diameter};
       if (s.matched_grain_volume) ball.radius = volume_matched_radius(g, s.box, ball);
+      bool inside = false;
       for_points_near(g, s.box, ball.centre, ball.radius, [&](long i, double r2) {
-        if (r2 < ball.radius * ball.radius) g.point[i] = GridPoint::Solid;
+        if (r2 < ball.radius * ball.radius) g.point[i] = GridPoint::Solid, inside = true;
       });
+      if (!inside) ++vanished;
     } else {
       const long stride = sp.axis == 0 ? 1 : sp.axis == 1 ? g.n[0] : long(g.n[0]) * g.n[1];
       for (long i = 0; i < g.size(); ++i) {
@@ -365,7 +368,7 @@ Geometry build_geometry(const Scene& s, double support) {
   const auto start = std::chrono::steady_clock::now();
   Geometry geo;
   GeometryReport& r = geo.report;
-  geo.grid = tag(s);
+  geo.grid = tag(s, r.vanished_grains);
   PoreGrid& g = geo.grid;
   r.points = g.size();
   double cell = 1;
@@ -455,6 +458,9 @@ std::vector<std::string> describe(const GeometryReport& r, const Scene& s) {
     add("porosity: %.6g on the lattice", r.porosity);
   if (r.grains > 0)
     add("grains: %ld, mean diameter %.6g m, Sauter diameter %.6g m", r.grains, r.mean_diameter, r.sauter_diameter);
+  if (r.vanished_grains > 0)
+    add("warning: %ld grain(s) too small for the spacing %.3g m hold no lattice point and are left out",
+        r.vanished_grains, s.dx);
   if (r.specific_surface > 0)
     add("specific surface: %.6g 1/m (%s)", r.specific_surface,
         r.grains > 0 ? "grain surfaces, pairwise overlaps removed" : "lattice faces, orientation-corrected");

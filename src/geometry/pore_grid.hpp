@@ -45,6 +45,7 @@ struct GeometryReport {
   // Grain lists: count, mean and Sauter (sum d^3 / sum d^2) diameters [m], the
   // narrowest gap between two grains' surfaces [m] and the pair.
   long grains = 0;
+  long vanished_grains = 0;  // grains with no lattice point inside (too small for the spacing)
   double mean_diameter = 0, sauter_diameter = 0;
   double narrowest_gap = std::numeric_limits<double>::infinity();
   std::array<long, 2> gap_pair{-1, -1};

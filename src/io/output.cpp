@@ -1,6 +1,9 @@
 #include "io/output.hpp"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -12,21 +15,57 @@ namespace poresph {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+constexpr const char* marker = ".poresph";
+
+std::string os_error() { return std::strerror(errno); }
+
+}  // namespace
+
 OutputDir::OutputDir(const std::string& path, bool overwrite) : path_(path) {
   std::error_code ec;
-  if (fs::exists(path, ec)) {
-    if (!fs::is_directory(path, ec)) throw OutputError(path + ": exists and is not a directory");
-    if (!fs::is_empty(path, ec) && !overwrite)
-      throw OutputError(path + ": output directory exists and is not empty (use --overwrite to replace its files)");
-  } else if (!fs::create_directories(path, ec)) {
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec)) throw OutputError(path + ": exists and is not a directory");
+  if (!fs::exists(path, ec) && !fs::create_directories(path, ec))
     throw OutputError(path + ": cannot create output directory: " + ec.message());
-  }
+  const std::string mark = file(marker);
+  lock_ = ::open(mark.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  const bool had_marker = lock_ < 0 && errno == EEXIST;
+  if (had_marker) lock_ = ::open(mark.c_str(), O_RDWR | O_CLOEXEC);
   // Fail now, not after hours of simulation, if nothing can be written here.
-  const std::string probe = file(".poresph-write-test");
-  std::FILE* f = std::fopen(probe.c_str(), "w");
-  if (!f) throw OutputError(path + ": output directory is not writable: " + std::strerror(errno));
-  std::fclose(f);
-  std::remove(probe.c_str());
+  if (lock_ < 0) throw OutputError(path + ": output directory is not writable: " + os_error());
+  if (::flock(lock_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock_);
+    lock_ = -1;
+    throw OutputError(path + ": output directory is in use by another poresph run");
+  }
+  // poresph's own: the marker, or (output of versions before it) a summary
+  // that only poresph writes.
+  bool ours = had_marker;
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(path, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == marker) continue;
+    entries.push_back(e.path());
+    for (const char* summary : {"result.json", "tensor.json", "permeability.json", "convergence.csv"})
+      ours = ours || name == summary;
+  }
+  if (!entries.empty() && (!overwrite || !ours)) {
+    if (!had_marker) std::remove(mark.c_str());
+    ::close(lock_);
+    lock_ = -1;
+    throw OutputError(path + (overwrite ? ": not a poresph output directory (no " + std::string(marker) +
+                                              " file), so --overwrite does not empty it"
+                                        : ": output directory exists and is not empty (use --overwrite to replace "
+                                          "its files)"));
+  }
+  for (const auto& e : entries)
+    if (fs::remove_all(e, ec) == static_cast<std::uintmax_t>(-1) || ec)
+      throw OutputError(e.string() + ": cannot remove the earlier output: " + ec.message());
+}
+
+OutputDir::~OutputDir() {
+  if (lock_ >= 0) ::close(lock_);
 }
 
 void OutputDir::write_atomic(const std::string& name, const std::string& content) const {
@@ -34,14 +73,21 @@ void OutputDir::write_atomic(const std::string& name, const std::string& content
   {
     std::ofstream out(part, std::ios::binary);
     out << content;
-    if (!out) throw OutputError(part + ": write failed");
+    out.close();
+    if (!out) {
+      const std::string why = os_error();
+      std::remove(part.c_str());
+      throw WriteError(part + ": write failed: " + why);
+    }
   }
-  fs::rename(part, file(name));
+  std::error_code ec;
+  fs::rename(part, file(name), ec);
+  if (ec) throw WriteError(file(name) + ": rename failed: " + ec.message());
 }
 
 CsvWriter::CsvWriter(const OutputDir& dir, const std::string& name, const std::vector<std::string>& columns)
     : final_(dir.file(name)), part_(dir.file(name + ".part")), out_(part_) {
-  if (!out_) throw OutputError(part_ + ": cannot open for writing");
+  if (!out_) throw WriteError(part_ + ": cannot open for writing: " + os_error());
   for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
   out_ << "\n";
   out_.precision(10);
@@ -51,32 +97,33 @@ void CsvWriter::row(const std::vector<double>& values, const std::string& text_c
   for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << values[i];
   if (!text_column.empty()) out_ << "," << text_column;
   out_ << "\n";
+  if (!out_) throw WriteError(part_ + ": write failed: " + os_error());
 }
 
 void CsvWriter::close() {
   out_.close();
-  if (!out_) throw OutputError(part_ + ": write failed");
-  fs::rename(part_, final_);
+  if (!out_) throw WriteError(part_ + ": write failed: " + os_error());
+  std::error_code ec;
+  fs::rename(part_, final_, ec);
+  if (ec) throw WriteError(final_ + ": rename failed: " + ec.message());
 }
 
 namespace {
 
-void write_dataset(hid_t file, const char* name, hid_t type, const void* data, int n, int cols) {
+// False when any HDF5 call failed.
+bool write_dataset(hid_t file, const char* name, hid_t type, const void* data, int n, int cols) {
   hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};
   const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
   const hid_t set = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-  H5Dclose(set);
-  H5Sclose(space);
-  if (status < 0) throw OutputError(std::string("HDF5: cannot write dataset ") + name);
+  const bool ok = space >= 0 && set >= 0 && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+  return (set < 0 || H5Dclose(set) >= 0) && (space < 0 || H5Sclose(space) >= 0) && ok;
 }
 
-void write_attribute(hid_t file, const char* name, hid_t type, const void* value) {
+bool write_attribute(hid_t file, const char* name, hid_t type, const void* value) {
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t attr = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, type, value);
-  H5Aclose(attr);
-  H5Sclose(space);
+  const bool ok = space >= 0 && attr >= 0 && H5Awrite(attr, type, value) >= 0;
+  return (attr < 0 || H5Aclose(attr) >= 0) && (space < 0 || H5Sclose(space) >= 0) && ok;
 }
 
 }  // namespace
@@ -84,19 +131,30 @@ void write_attribute(hid_t file, const char* name, hid_t type, const void* value
 void SnapshotSeries::write(const SnapshotData& d) {
   char name[64];
   std::snprintf(name, sizeof name, "snapshot_%06d.h5", count());
-  const std::string part = dir_.file(std::string(name) + ".part");
-  const hid_t file = H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw OutputError(part + ": cannot create HDF5 file");
-  write_dataset(file, "position", H5T_NATIVE_DOUBLE, d.position.data(), d.n, 3);
-  write_dataset(file, "velocity", H5T_NATIVE_DOUBLE, d.velocity.data(), d.n, 3);
-  write_dataset(file, "density", H5T_NATIVE_DOUBLE, d.density.data(), d.n, 1);
-  write_dataset(file, "pressure", H5T_NATIVE_DOUBLE, d.pressure.data(), d.n, 1);
-  write_dataset(file, "type", H5T_NATIVE_INT, d.type.data(), d.n, 1);
-  write_dataset(file, "id", H5T_NATIVE_INT, d.id.data(), d.n, 1);
-  write_attribute(file, "time", H5T_NATIVE_DOUBLE, &d.time);
-  write_attribute(file, "step", H5T_NATIVE_LONG, &d.step);
-  H5Fclose(file);
-  fs::rename(part, dir_.file(name));
+  // The file is built in memory (HDF5's core driver, no backing store) and
+  // written by write_atomic: HDF5 never meets a failing disk (after a failed
+  // close it crashed at exit), and a write error is one checked line.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // no HDF5 error stack on stderr
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_core(fapl, 1 << 20, 0);
+  const hid_t file = H5Fcreate(name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (file < 0) throw WriteError(dir_.file(name) + ": HDF5 cannot create the snapshot in memory");
+  bool ok = write_dataset(file, "position", H5T_NATIVE_DOUBLE, d.position.data(), d.n, 3);
+  ok = write_dataset(file, "velocity", H5T_NATIVE_DOUBLE, d.velocity.data(), d.n, 3) && ok;
+  ok = write_dataset(file, "density", H5T_NATIVE_DOUBLE, d.density.data(), d.n, 1) && ok;
+  ok = write_dataset(file, "pressure", H5T_NATIVE_DOUBLE, d.pressure.data(), d.n, 1) && ok;
+  ok = write_dataset(file, "type", H5T_NATIVE_INT, d.type.data(), d.n, 1) && ok;
+  ok = write_dataset(file, "id", H5T_NATIVE_INT, d.id.data(), d.n, 1) && ok;
+  ok = write_attribute(file, "time", H5T_NATIVE_DOUBLE, &d.time) && ok;
+  ok = write_attribute(file, "step", H5T_NATIVE_LONG, &d.step) && ok;
+  ok = H5Fflush(file, H5F_SCOPE_LOCAL) >= 0 && ok;
+  const ssize_t size = ok ? H5Fget_file_image(file, nullptr, 0) : -1;
+  std::string image(size > 0 ? size : 0, '\0');
+  ok = size > 0 && H5Fget_file_image(file, image.data(), image.size()) == size && ok;
+  ok = H5Fclose(file) >= 0 && ok;
+  if (!ok) throw WriteError(dir_.file(name) + ": HDF5 failed to build the snapshot");
+  dir_.write_atomic(name, image);
   entries_.push_back({name, d.time, d.n});
 
   // The XDMF index lists every snapshot so far: points with attributes.

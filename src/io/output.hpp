@@ -9,14 +9,29 @@
 
 namespace poresph {
 
+// An output directory that cannot be used (exit 2 before any work).
 struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A write that failed during a run (a full disk): the run stops (exit 4);
+// the file stays under its .part name or is removed, never renamed.
+struct WriteError : OutputError {
+  using OutputError::OutputError;
+};
+
+// A run's output directory, held for the object's lifetime by an exclusive
+// lock on its marker file `.poresph` (a second run into it is refused).
+// Refuses an existing non-empty directory unless `overwrite`, which then
+// removes everything in it first; a directory that is not poresph's (no
+// marker and no result.json, tensor.json, permeability.json or
+// convergence.csv) is never emptied.
 class OutputDir {
  public:
-  // Creates `path`; refuses an existing non-empty directory unless overwrite.
   OutputDir(const std::string& path, bool overwrite);
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
   std::string file(const std::string& name) const { return path_ + "/" + name; }
   // Writes `content` to name.part, then renames it to name.
   void write_atomic(const std::string& name, const std::string& content) const;
@@ -24,6 +39,7 @@ class OutputDir {
 
  private:
   std::string path_;
+  int lock_ = -1;  // file descriptor of the locked marker
 };
 
 // A CSV file written row by row to name.part and renamed by close().

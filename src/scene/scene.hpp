@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/format.hpp"
 #include "geometry/image.hpp"
 #include "scene/options.hpp"
 

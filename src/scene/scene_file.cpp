@@ -192,7 +192,7 @@ class Reader {
   }
   double number(const toml::node* n, const std::string& label) const {
     if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) {
-      if (!std::isfinite(*v)) error(label, "expected a finite number, got " + std::to_string(*v));
+      if (!std::isfinite(*v)) error(label, "expected a finite number, got " + format_number(*v));
       return *v;
     }
     error(label, "expected a number, got " + type_name(*n));
@@ -492,13 +492,14 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto n = get("scene", "name")) s.name = r.string(n, "scene.name");
   const auto* dim = get("scene", "dimension");
   if (!dim) r.error("scene.dimension", "missing (expected 2 or 3)");
-  s.dim = static_cast<int>(r.integer(dim, "scene.dimension"));
-  if (s.dim != 2 && s.dim != 3) r.error("scene.dimension", "expected 2 or 3, got " + std::to_string(s.dim));
+  const long dimension = r.integer(dim, "scene.dimension");
+  if (dimension != 2 && dimension != 3) r.error("scene.dimension", "expected 2 or 3, got " + std::to_string(dimension));
+  s.dim = static_cast<int>(dimension);
 
   s.origin = path;
   auto positive = [&](const toml::node* n, const std::string& label) {
     const double v = r.number(n, label);
-    if (!(v > 0)) r.error(label, "expected a positive value, got " + std::to_string(v));
+    if (!(v > 0)) r.error(label, "expected a positive value, got " + format_number(v));
     return v;
   };
   const bool has_image = root.get("image") != nullptr;
@@ -572,8 +573,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     if (grains.size() != 1) r.error("cell.solid_fraction", "needs exactly one [[grain]]");
     // Values rounded to four digits (the paper's 0.5236) mean touching grains.
     if (!(c > 0) || c > c_max * (1 + 1e-4))
-      r.error("cell.solid_fraction", "expected a value in (0, " + std::to_string(c_max) +
-                                         "] (grains touching at the maximum), got " + std::to_string(c));
+      r.error("cell.solid_fraction", "expected a value in (0, " + format_number(c_max) +
+                                         "] (grains touching at the maximum), got " + format_number(c));
     c = std::min(c, c_max);
     const double D = grains[0].first.diameter;
     const double side = s.dim == 3 ? D * std::cbrt(M_PI / (6 * c)) : D * std::sqrt(M_PI / (4 * c));
@@ -621,7 +622,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       spec.lo = r.number(from, label + ".from");
       spec.hi = r.number(to, label + ".to");
       if (!(0 <= spec.lo && spec.lo < spec.hi && spec.hi <= s.box[spec.axis] * (1 + 1e-12)))
-        r.error(label + ".to", "expected 0 <= from < to <= cell side " + std::to_string(s.box[spec.axis]) + " m");
+        r.error(label + ".to", "expected 0 <= from < to <= cell side " + format_number(s.box[spec.axis]) + " m");
       if (const auto* v = r.find(t, "velocity", label + ".velocity"))
         spec.velocity = r.vector(v, label + ".velocity", s.dim);
       s.solids.push_back(spec);
@@ -650,8 +651,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       for (int d = 0; d < s.dim; ++d) s.box[d] = std::round(s.box[d] / s.dx) * s.dx;
       const double changed = std::pow(before / s.box[0], s.dim) - 1;
       if (std::abs(changed) > 0.01)
-        r.error("resolution.per_diameter", "a cell of whole spacings (" + std::to_string(s.box[0]) +
-                                               " m) changes the solid fraction by " + std::to_string(100 * changed) +
+        r.error("resolution.per_diameter", "a cell of whole spacings (" + format_number(s.box[0]) +
+                                               " m) changes the solid fraction by " + format_number(100 * changed) +
                                                " %; give resolution.spacing instead");
     }
     for (auto& g : s.solids)
@@ -780,8 +781,15 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.pseudo_steps = static_cast<int>(r.integer(n, "numerics.pseudo_steps"));
     if (s.pseudo_steps < 1) r.error("numerics.pseudo_steps", "expected at least 1");
   }
-  if (auto n = get("run", "max_steps")) s.max_steps = r.integer(n, "run.max_steps");
-  if (auto n = get("run", "guard_interval")) s.guard_interval = static_cast<int>(r.integer(n, "run.guard_interval"));
+  if (auto n = get("run", "max_steps")) {
+    s.max_steps = r.integer(n, "run.max_steps");
+    if (s.max_steps < 0) r.error("run.max_steps", "expected 0 (no limit) or more, got " + std::to_string(s.max_steps));
+  }
+  if (auto n = get("run", "guard_interval")) {
+    const long k = r.integer(n, "run.guard_interval");
+    if (k < 1 || k > 1000000) r.error("run.guard_interval", "expected 1 to 1000000 steps, got " + std::to_string(k));
+    s.guard_interval = static_cast<int>(k);
+  }
   if (auto n = get("run", "steady_tolerance")) {
     s.steady_tolerance = r.number(n, "run.steady_tolerance");
     if (s.steady_tolerance < 0) r.error("run.steady_tolerance", "expected a value >= 0 (0: off)");
@@ -824,6 +832,10 @@ void validate_scene(const Scene& s, const std::string& origin) {
     throw SceneError(origin + ": key '" + key + "': " + what);
   };
   const double support = kernel_support(s);
+  // Between one spacing (no neighbour) and 8 (thousands of neighbours each).
+  if (!(support > s.dx) || support > 8 * s.dx)
+    error("numerics.h_over_dx", "the kernel support is " + format_number(support / s.dx) +
+                                    " spacings; expected 1 to 8 (h_over_dx " + format_number(s.h_ratio) + ")");
   for (int d = 0; d < s.dim; ++d) {
     const double cells = s.box[d] / s.dx;
     if (std::abs(cells - std::round(cells)) > 1e-6 * cells)

@@ -307,8 +307,8 @@ void Solver<D, Kernel, ExecSpace>::fail(StepStatus status) const {
   if (status == NonFinite) {
     what = "non-finite velocity, acceleration or density";
   } else if (status == DensityBound) {
-    what = "density deviation " + std::to_string(host_state_().density_deviation) +
-           " exceeds the bound density_bound = " + std::to_string(scene_.density_bound) +
+    what = "density deviation " + format_number(host_state_().density_deviation) +
+           " exceeds the bound density_bound = " + format_number(scene_.density_bound) +
            sound_speed_hint(scene_, std::sqrt(host_state_().v2), host_state_().density_deviation);
   } else {
     auto inside = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), inside_);

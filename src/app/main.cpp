@@ -16,26 +16,12 @@
 #include "app/run.hpp"
 #include "app/workflows.hpp"
 #include "core/config.hpp"
+#include "core/format.hpp"
 #include "geometry/pore_grid.hpp"
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
 
 namespace {
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 // " (did you mean --x?)" for an unknown option near a known one of `app`'s.
 std::string suggestion(const CLI::App& app, const std::vector<std::string>& args) {
@@ -48,11 +34,8 @@ std::string suggestion(const CLI::App& app, const std::vector<std::string>& args
   for (const auto& arg : args) {
     const std::string option = arg.substr(0, arg.find('='));
     if (option.rfind("--", 0) != 0 || std::find(known.begin(), known.end(), option) != known.end()) continue;
-    std::string best;
-    std::size_t distance = 3;
-    for (const auto& k : known)
-      if (const std::size_t d = edit_distance(option, k); d < distance) distance = d, best = k;
-    if (!best.empty()) return " (did you mean " + best + "?)";
+    if (const std::string best = poresph::nearest(option, known, 2); !best.empty())
+      return " (did you mean " + best + "?)";
   }
   return "";
 }
@@ -66,23 +49,45 @@ int main(int argc, char* argv[]) {
   // Kokkos' own options go to Kokkos, the thread count under the spelling
   // this Kokkos knows; everything else is poresph's and must parse.
   std::vector<std::string> args, kokkos_args{argv[0]};
+  const std::vector<std::string> kokkos_options = {"--kokkos-help",
+                                                   "--kokkos-num-threads",
+                                                   "--kokkos-threads",
+                                                   "--kokkos-device-id",
+                                                   "--kokkos-num-devices",
+                                                   "--kokkos-map-device-id-by",
+                                                   "--kokkos-disable-warnings",
+                                                   "--kokkos-tune-internals",
+                                                   "--kokkos-print-configuration",
+                                                   "--kokkos-tools-library",
+                                                   "--kokkos-tools-libs",
+                                                   "--kokkos-tools-args",
+                                                   "--kokkos-tools-help"};
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg.rfind("--kokkos-", 0) != 0) {
       args.push_back(arg);
       continue;
     }
-    for (const char* spelling : {"--kokkos-num-threads=", "--kokkos-threads="}) {
-      const std::string prefix = spelling;
-      if (arg.rfind(prefix, 0) != 0) continue;
-      const std::string value = arg.substr(prefix.size());
+    const std::string option = arg.substr(0, arg.find('='));
+    const std::string value = arg.find('=') == std::string::npos ? "" : arg.substr(arg.find('=') + 1);
+    if (std::find(kokkos_options.begin(), kokkos_options.end(), option) == kokkos_options.end()) {
+      const std::string best = poresph::nearest(option, kokkos_options, 3);
+      std::fprintf(stderr, "poresph: unknown Kokkos option %s%s\n", option.c_str(),
+                   best.empty() ? "" : (" (did you mean " + best + "?)").c_str());
+      return 2;
+    }
+    // Integer values are checked here: Kokkos aborts or throws on a bad one.
+    const bool threads = option == "--kokkos-num-threads" || option == "--kokkos-threads";
+    if (threads || option == "--kokkos-device-id" || option == "--kokkos-num-devices") {
       char* end = nullptr;
       const long n = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || n < 1 || n > 4096) {
-        std::fprintf(stderr, "poresph: %s: expected a thread count of at least 1, got '%s'\n", spelling, value.c_str());
+      const long lowest = option == "--kokkos-device-id" ? 0 : 1;
+      if (value.empty() || (*end != '\0' && *end != ',') || n < lowest || n > 4096) {
+        std::fprintf(stderr, "poresph: %s: expected %s of at least %ld, got '%s'\n", option.c_str(),
+                     threads ? "a thread count" : "an integer", lowest, value.c_str());
         return 2;
       }
-      arg = std::string(poresph::compat::threads_option()) + "=" + std::to_string(n);
+      if (threads) arg = std::string(poresph::compat::threads_option()) + "=" + std::to_string(n);
     }
     kokkos_args.push_back(arg);
   }

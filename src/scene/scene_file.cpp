@@ -275,23 +275,9 @@ class Reader {
   }
   // The closest schema key (edit distance <= 2 on the full path), if any.
   static std::string suggestion(const std::string& path) {
-    std::string best;
-    std::size_t best_distance = 3;
-    for (const auto& k : schema()) {
-      const std::string p = k.path;
-      std::vector<std::size_t> row(p.size() + 1);
-      for (std::size_t j = 0; j <= p.size(); ++j) row[j] = j;
-      for (std::size_t i = 1; i <= path.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= p.size(); ++j) {
-          const std::size_t up = row[j];
-          row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (path[i - 1] != p[j - 1])});
-          diag = up;
-        }
-      }
-      if (row[p.size()] < best_distance) best_distance = row[p.size()], best = p;
-    }
+    std::vector<std::string> keys;
+    for (const auto& k : schema()) keys.push_back(k.path);
+    const std::string best = nearest(path, keys, 2);
     return best.empty() ? "" : " (did you mean '" + best + "'?)";
   }
   std::string origin_;

@@ -67,6 +67,11 @@ def options():
         p = run(["run", SMOKE, "-o", os.path.join(WORK, "threads"), "--overwrite", bad])
         check(p.returncode == 2 and "thread count" in p.stderr and one_line(p.stderr),
               f"{bad}: exit {p.returncode}, {p.stderr.strip()!r}")
+    p = run(["run", SMOKE, "--kokkos-device-id=abc"])
+    check(p.returncode == 2 and one_line(p.stderr), f"--kokkos-device-id=abc: exit {p.returncode}, {p.stderr.strip()!r}")
+    p = run(["run", SMOKE, "--kokkos-thread=2"])
+    check(p.returncode == 2 and "--kokkos-threads" in p.stderr and one_line(p.stderr),
+          f"misspelt Kokkos option: exit {p.returncode}, {p.stderr.strip()!r}")
     # The documented spelling works on this Kokkos, whichever it knows.
     p = run(["run", SMOKE, "-o", os.path.join(WORK, "threads"), "--overwrite", "-q", "--set", "run.max_steps=5",
              "--kokkos-num-threads=1"], env=dict(os.environ, OMP_NUM_THREADS="2"))

@@ -170,11 +170,15 @@ Geometry checked_geometry(const Scene& s, bool print) {
   if (print)
     for (const auto& line : describe(r, s))
       std::printf("%s%s\n", line.rfind("warning:", 0) == 0 ? "" : "  ", line.c_str());
-  if (!r.percolates)
+  if (!r.percolates) {
+    std::string axes;  // the forced ones: several for a tensor
+    for (int d = 0; d < s.dim; ++d)
+      if (s.body_force[d] != 0) axes += std::string(axes.empty() ? "" : ", ") + "xyz"[d];
     throw NoPercolation(s.origin +
                         ": key 'forcing.body_force': no fluid path connects the cell to its periodic image "
                         "along " +
-                        std::string(1, "xyz"[r.axis]) + ": k = 0 along that axis, nothing to run");
+                        axes + ": k = 0 there, nothing to run");
+  }
   const double need = memory_estimate(r, s);
   if (have > 0 && need > have) {
     std::ostringstream msg;

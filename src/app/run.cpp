@@ -211,7 +211,7 @@ struct Outcome {
   std::string diagnosis;
   std::string warning;                          // a result that is not an answer
   FlowStats stats;                              // of the final state
-  double superficial = 0.0;                     // the steady U_s along the forcing [m/s]
+  double superficial = 0.0;                     // the marching's steady U_s along the forcing [m/s]
   const SteadyReport* steady_report = nullptr;  // the steady solver's
   const SteadyState* march = nullptr;           // the marching's steady-state detector
   double sample_interval = 0.0;                 // [s]
@@ -255,7 +255,7 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
   double k_interstitial = 0.0;
   if (g > 0 && result.exit_code == 0) {
     result.body_force = g;
-    result.superficial = o.superficial;
+    result.superficial = steady_solver ? along(stats.superficial) : o.superficial;
     result.interstitial = along(stats.mean);
     result.k = s.mu * result.superficial / (s.rho0 * g);
     // The paper's interstitial variant, scaled like the steady estimate.
@@ -709,10 +709,6 @@ std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>&
                       " beyond the bound density_bound = " + format_number(s.density_bound) +
                       sound_speed_hint(s, max_speed<D>(solver), deviation);
       }
-      double g = 0.0, u = 0.0;
-      for (int d = 0; d < D; ++d) g += s.body_force[d] * s.body_force[d];
-      for (int d = 0; d < D; ++d) u += o.stats.superficial[d] * s.body_force[d] / std::sqrt(g);
-      o.superficial = u;
       if (s.snapshot_interval > 0) {
         SnapshotSeries snapshots(*outs[j]);
         snapshots.write(snapshot(solver));

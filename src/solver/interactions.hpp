@@ -81,6 +81,11 @@ struct DensityMomentum {
       const double rij = compat::sqrt(r2);
       const double f = model.kernel.grad_factor(rij);
       const bool fluid_j = !WithSolids || p.type(j) == Fluid;
+      // The solid neighbour's terms that do not depend on the field, once per pair.
+      const bool dummy_j = !fluid_j && model.wall == WallModel::Dummy;
+      const Vec<D> wall_j = dummy_j ? load<D>(p.v_start, j) : Vec<D>::zero();
+      const double w_j = dummy_j ? model.kernel.value(rij) : 0.0;
+      const Vec<D> repulsion_j = !fluid_j && !dummy_j ? model.repulsion.accel(r, r2) : Vec<D>::zero();
       for (int k = 0; k < K; ++k) {
         const FlowField<D, Mem>& u = fields.u[k];
         const double inv_rhoj = u.inv_rho(j);
@@ -98,13 +103,13 @@ struct DensityMomentum {
         } else if (model.wall == WallModel::Paper) {
           // No pressure term and no density coupling: repulsion plus no-slip shear.
           acc[k] += model.viscosity.accel(model.mass, inv_rhoi[k], inv_rhoj, vij, r, r2, f);
-          acc[k] += model.repulsion.accel(r, r2);
+          acc[k] += repulsion_j;
         } else {
           // Dummy particles: extrapolated pressure and mirrored velocity in the
           // momentum equation, the wall's own velocity in the continuity equation,
           // plus this particle's share of the dummy's compression (DummyWallState).
-          drho[k] += model.mass * dot(vi[k] - load<D>(p.v_start, j), r) * f;
-          drho[k] += model.kernel.value(rij) * u.drho(j);
+          drho[k] += model.mass * dot(vi[k] - wall_j, r) * f;
+          drho[k] += w_j * u.drho(j);
           acc[k] -= (model.mass * (pi_rho2[k] + u.p_over_rho2(j)) * f) * r;
           acc[k] += model.viscosity.accel(model.mass, inv_rhoi[k], inv_rhoj, vij, r, r2, f);
         }

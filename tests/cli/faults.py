@@ -87,7 +87,6 @@ def options():
 
 def directory():
     out = os.path.join(WORK, "shared")
-    first = long_run(out + "_a")
     # Two runs into one directory at once: the second is refused, the first
     # is left alone.
     a = long_run(out)
@@ -96,9 +95,7 @@ def directory():
     check(ok and b.returncode == 2 and "in use" in b.stderr and one_line(b.stderr),
           f"second run into a busy directory: exit {b.returncode}, {b.stderr.strip()!r}")
     a.send_signal(signal.SIGINT)
-    first.send_signal(signal.SIGINT)
     a.wait(60)
-    first.wait(60)
     r = json.load(open(os.path.join(out, "result.json")))
     check(r["status"] == "interrupted", "the first run kept its directory: its own result.json")
 

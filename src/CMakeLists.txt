@@ -6,6 +6,7 @@ add_library(poresph_lib
   geometry/grains.cpp
   geometry/image.cpp
   geometry/pore_grid.cpp
+  io/checkpoint.cpp
   io/output.cpp
   scene/scene_file.cpp
   solver/solver.cpp

@@ -197,8 +197,8 @@ foreach(media ${_media})
 endforeach()
 # Faults (tests/cli/faults.py): bad command lines, a second run into a busy
 # output directory, --overwrite, a full disk (a file-size limit), SIGINT and
-# SIGTERM mid-run, JSON that parses.
-foreach(fault options directory disk signals json)
+# SIGTERM mid-run, JSON that parses, checkpoint and restart.
+foreach(fault options directory disk signals json restart)
   add_test(NAME ${POREPH_BACKEND}.faults.${fault}
            COMMAND /usr/bin/python3 ${CLI_DIR}/faults.py ${POREPH_EXE} ${RUNS}/faults_${fault} ${fault})
 endforeach()

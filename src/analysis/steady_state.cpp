@@ -75,4 +75,22 @@ const ExponentialFit& SteadyState::refit() {
   return fit_;
 }
 
+void SteadyState::save(Archive& a, const std::string& prefix) const {
+  a.reals[prefix + ".t"] = t_;
+  a.reals[prefix + ".u"] = u_;
+  a.reals[prefix + ".state"] = {window_, previous_u_inf_, fit_.u_inf, fit_.amplitude, fit_.tau, fit_.sigma};
+  a.integers[prefix + ".flags"] = {fit_.valid, fit_converged_};
+}
+
+void SteadyState::restore(const Archive& a, const std::string& prefix) {
+  t_ = a.real_array(prefix + ".t");
+  u_ = a.real_array(prefix + ".u");
+  const auto& s = a.real_array(prefix + ".state");
+  const auto& f = a.integer_array(prefix + ".flags");
+  if (s.size() != 6 || f.size() != 2 || t_.size() != u_.size()) throw ArchiveError("'" + prefix + ".*' is malformed");
+  window_ = s[0], previous_u_inf_ = s[1];
+  fit_.u_inf = s[2], fit_.amplitude = s[3], fit_.tau = s[4], fit_.sigma = s[5];
+  fit_.valid = f[0] != 0, fit_converged_ = f[1] != 0;
+}
+
 }  // namespace poresph

@@ -8,7 +8,10 @@
 //    converged when the standard error of u_inf and its change between
 //    successive fits are both below tol |u_inf|, so a run can stop before the
 //    transient has died out.
+#include <string>
 #include <vector>
+
+#include "core/archive.hpp"
 
 namespace poresph {
 
@@ -33,6 +36,9 @@ class SteadyState {
   const ExponentialFit& fit() const { return fit_; }
   // The mean over the last window (the plain estimate of the steady value).
   double window_mean() const;
+  // Its samples, window and fit, for a checkpoint ("<prefix>.*").
+  void save(Archive& a, const std::string& prefix) const;
+  void restore(const Archive& a, const std::string& prefix);
 
  private:
   double mean_between(double t0, double t1) const;

@@ -15,6 +15,7 @@
 #include "analysis/references.hpp"
 #include "app/run.hpp"
 #include "app/workflows.hpp"
+#include "core/archive.hpp"
 #include "core/config.hpp"
 #include "core/format.hpp"
 #include "geometry/pore_grid.hpp"
@@ -105,6 +106,8 @@ int main(int argc, char* argv[]) {
   run->add_option("--set", overrides, "Override a scene key, e.g. --set run.end_time=0.1 (repeatable)");
   run->add_flag("--overwrite", opt.overwrite, "Replace the files of an existing output directory");
   run->add_flag("-q,--quiet", opt.quiet, "No progress line");
+  run->add_option("--restart", opt.restart,
+                  "Continue the run whose output directory this is from its newest checkpoint (writing on in it)");
 
   std::vector<double> forces{0.61, 1.23, 2.45, 4.9, 9.8};
   auto* perm = app.add_subcommand("permeability", "Darcy fit: run a case at several body forces, fit U_s against F");
@@ -162,6 +165,19 @@ int main(int argc, char* argv[]) {
                     poresph::nominal_solid_fraction(scene), ref.source.c_str());
       return 0;
     }
+    if (!opt.restart.empty()) {
+      if (!opt.output.empty() && opt.output != opt.restart) {
+        std::fprintf(stderr, "poresph: --restart %s continues in that directory: leave out --output %s\n",
+                     opt.restart.c_str(), opt.output.c_str());
+        return 2;
+      }
+      if (opt.overwrite) {
+        std::fprintf(stderr, "poresph: --restart and --overwrite: overwriting would remove the checkpoint\n");
+        return 2;
+      }
+      opt.output = opt.restart;
+    }
+    opt.checkpoints = run->parsed();
     if (opt.output.empty())
       opt.output = "runs/" + scene.name + (*perm ? "-permeability" : *conv ? "-convergence" : *tensor ? "-tensor" : "");
     std::vector<char*> kargv;
@@ -191,6 +207,8 @@ int main(int argc, char* argv[]) {
     return status;
   } catch (const poresph::SceneError& e) {
     std::fprintf(stderr, "poresph: %s\n", e.what());
+  } catch (const poresph::ArchiveError& e) {
+    std::fprintf(stderr, "poresph: %s: cannot restart: %s\n", opt.restart.c_str(), e.what());
   } catch (const poresph::WriteError& e) {
     std::fprintf(stderr, "poresph: %s\n", e.what());
     return 4;

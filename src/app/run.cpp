@@ -7,8 +7,10 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "analysis/flow_stats.hpp"
@@ -16,6 +18,7 @@
 #include "analysis/steady_state.hpp"
 #include "core/config.hpp"
 #include "geometry/pore_grid.hpp"
+#include "io/checkpoint.hpp"
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
 #include "solver/solver.hpp"
@@ -34,12 +37,16 @@ void request_stop(int signal) {
   std::signal(signal, SIG_DFL);  // a second one kills
 }
 
-// Marks a run stopped by a signal.
-void interrupted(RunResult& result, std::string& diagnosis) {
+// Marks a run stopped by a signal; with `checkpointed`, its state is saved
+// in its output directory.
+void interrupted(RunResult& result, std::string& diagnosis, bool checkpointed, const RunOptions& opt) {
   result.status = "interrupted";
   result.exit_code = 128 + stop_signal;
-  diagnosis = std::string("interrupted by signal ") + (stop_signal == SIGINT ? "SIGINT" : "SIGTERM") +
-              "; the output holds the state reached";
+  diagnosis =
+      std::string("interrupted by signal ") + (stop_signal == SIGINT ? "SIGINT" : "SIGTERM") +
+      "; the output holds the state reached" +
+      (checkpointed ? " and a checkpoint: continue with poresph run " + opt.scene_file + " --restart " + opt.output
+                    : "");
 }
 
 template <class SolverT>
@@ -146,6 +153,91 @@ double max_speed(const SolverT& solver) {
       Kokkos::Max<double>(v2));
   return std::sqrt(v2);
 }
+
+// A run continued from the newest checkpoint of its output directory.
+struct Restart {
+  Archive state;
+  std::string file;
+};
+
+// Keys a restart may change: the checkpoint schedule.
+bool restart_may_change(const std::string& key) {
+  return key == "run.checkpoint_interval" || key == "run.checkpoint_wall_interval";
+}
+
+std::string keys_text(const Scene& s) {
+  std::string text;
+  for (const auto& [key, value] : s.keys) text += key + "\t" + value + "\n";
+  return text;
+}
+
+// The checkpoint of `opt.restart`, checked against the scene: every key the
+// same but the checkpoint schedule's (SceneError naming the first that
+// differs).
+Restart load_restart(const Scene& s, const RunOptions& opt, const char* kind) {
+  Restart r;
+  try {
+    r.state = read_checkpoint(opt.restart, r.file);
+    std::map<std::string, std::string> saved;
+    std::istringstream lines(r.state.text("run.scene_keys"));
+    for (std::string line; std::getline(lines, line);)
+      if (const auto tab = line.find('\t'); tab != std::string::npos) saved[line.substr(0, tab)] = line.substr(tab + 1);
+    std::set<std::string> keys;
+    for (const auto& [k, v] : saved) keys.insert(k);
+    for (const auto& [k, v] : s.keys) keys.insert(k);
+    for (const auto& k : keys) {
+      const auto here = s.keys.find(k);
+      const auto then = saved.find(k);
+      const std::string a = here == s.keys.end() ? "not set" : here->second;
+      const std::string b = then == saved.end() ? "not set" : then->second;
+      if (a != b && !restart_may_change(k))
+        throw SceneError(s.origin + ": key '" + k + "' is " + a + " here but " + b + " in " + r.file +
+                         ": a restart continues the same scene");
+    }
+    if (r.state.text("run.kind") != kind)
+      throw SceneError(s.origin + ": " + r.file + " is a checkpoint of the " + r.state.text("run.kind") +
+                       " solver, this run uses the " + kind + " solver");
+  } catch (const ArchiveError& e) {
+    throw SceneError(opt.restart + ": cannot restart: " + e.what());
+  }
+  return r;
+}
+
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+// What every checkpoint holds besides the solvers' state.
+Archive checkpoint_header(const Scene& s, const char* kind, Clock::time_point wall_start,
+                          Clock::time_point loop_start) {
+  Archive a;
+  a.texts["run.kind"] = kind;
+  a.texts["run.scene_keys"] = keys_text(s);
+  a.texts["run.poresph_version"] = version();
+  a.put("run.wall_time_s", std::chrono::duration<double>(Clock::now() - wall_start).count());
+  a.put("run.loop_time_s", std::chrono::duration<double>(Clock::now() - loop_start).count());
+  return a;
+}
+
+// When checkpoints are written: every run.checkpoint_interval of simulated
+// time and every run.checkpoint_wall_interval of wall-clock time.
+struct CheckpointClock {
+  double interval, wall_interval;  // [s]; 0: none
+  double next = 1e300;             // simulated time of the next [s]
+  Clock::time_point last = Clock::now();
+  CheckpointClock(const Scene& s, double now)
+      : interval(s.checkpoint_interval), wall_interval(s.checkpoint_wall_interval) {
+    if (interval > 0) next = (std::floor(now / interval + 1e-9) + 1) * interval;
+  }
+  bool due(double t) const {
+    return t >= next * (1 - 1e-12) ||
+           (wall_interval > 0 && std::chrono::duration<double>(Clock::now() - last).count() >= wall_interval);
+  }
+  void written(double t) {
+    last = Clock::now();
+    while (interval > 0 && next <= t * (1 + 1e-12)) next += interval;
+  }
+};
 
 }  // namespace
 
@@ -450,8 +542,9 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
 }
 // A marching run of one forcing on its geometry.
 template <int D, class Kernel>
-RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geometry, Clock::time_point wall_start) {
-  OutputDir out(opt.output, opt.overwrite);
+RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geometry, Clock::time_point wall_start,
+                    const Restart* restart) {
+  OutputDir out(opt.output, opt.overwrite, restart != nullptr);
   Solver<D, Kernel> solver(s, geometry);
   const double cell_volume = solver.box().volume();
   const bool progress = !opt.quiet && isatty(STDERR_FILENO);
@@ -482,7 +575,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
     columns.push_back(std::string("plane_below_u") + axes[axis] + "_m_per_s");
   }
   columns.push_back("dt_limiter");
-  CsvWriter series(out, "timeseries.csv", columns);
+  CsvWriter series(out, "timeseries.csv", columns, restart ? restart->state.text("march.timeseries") : "");
   SnapshotSeries snapshots(out);
   // The default steady window follows the physics, not the end time: it
   // starts at the slowest viscous decay time of the cell, 1 / (nu k_min^2)
@@ -494,6 +587,37 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   SteadyState steady(s.steady_tolerance, s.steady_window > 0 ? s.steady_window : viscous_time, s.steady_window <= 0);
   const double sample_dt = s.sample_interval > 0 ? s.sample_interval : std::min(s.t_end / 200, steady.window() / 5);
   double next_sample = 0.0, next_snapshot = s.snapshot_interval > 0 ? 0.0 : 1e300;
+  long samples = 0;                 // of the steady-state test
+  Clock::duration earlier_loop{0};  // the loop time before a restart
+  if (restart) {
+    const Archive& a = restart->state;
+    solver.restore(a);
+    steady.restore(a, "march.steady");
+    snapshots.restore(a);
+    next_sample = a.real("march.next_sample");
+    next_snapshot = a.real("march.next_snapshot");
+    samples = a.integer("march.samples");
+    wall_start -= seconds(a.real("run.wall_time_s"));
+    earlier_loop = seconds(a.real("run.loop_time_s"));
+  }
+  const auto loop_start = Clock::now() - earlier_loop;
+  // Checkpoints of moving particles wait for a neighbour rebuild, so that a
+  // restart rebuilds the same cell order and continues bit for bit.
+  const bool moving = !s.fixed_particles;
+  std::unique_ptr<CheckpointSeries> checkpoints = opt.checkpoints ? std::make_unique<CheckpointSeries>(out) : nullptr;
+  CheckpointClock checkpoint_clock(s, solver.time());
+  auto write_checkpoint = [&] {
+    Archive a = checkpoint_header(s, "march", wall_start, loop_start);
+    solver.save(a);
+    steady.save(a, "march.steady");
+    snapshots.save(a);
+    a.texts["march.timeseries"] = series.text();
+    a.put("march.next_sample", next_sample);
+    a.put("march.next_snapshot", next_snapshot);
+    a.put("march.samples", static_cast<long long>(samples));
+    checkpoints->write(a);
+    checkpoint_clock.written(solver.time());
+  };
   FlowStats stats;
   auto along = [&](const std::array<double, 3>& v) {
     double u = 0.0;
@@ -513,7 +637,6 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
     if (g > 0) steady.add(solver.time(), along(stats.superficial));
   };
   // Whether the run may stop: steady to the tolerance by the chosen method.
-  long samples = 0;
   auto is_steady = [&] {
     if (s.steady_tolerance <= 0 || g == 0) return false;
     if (s.steady_method == "plain") return steady.plain_converged();
@@ -523,10 +646,10 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   RunResult result;
   result.status = "completed";
   std::string diagnosis;
-  const auto loop_start = Clock::now();
+  bool interrupt_saved = false;  // the checkpoint of an interrupt is written
+  bool stopped = false;          // by a signal
   try {
-    while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps) &&
-           !stop_signal) {
+    while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps)) {
       if (solver.time() >= next_sample * (1 - 1e-12)) {
         sample();
         next_sample += sample_dt;
@@ -539,8 +662,17 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
         snapshots.write(snapshot(solver));
         next_snapshot += s.snapshot_interval;
       }
+      const bool want_checkpoint = checkpoints && (stop_signal || checkpoint_clock.due(solver.time()));
+      if (want_checkpoint && (!moving || solver.just_rebuilt())) {
+        write_checkpoint();
+        interrupt_saved = stop_signal != 0;
+      }
+      if (stop_signal && (!checkpoints || interrupt_saved)) {
+        stopped = true;
+        break;
+      }
       solver.advance(std::min({next_sample, next_snapshot, s.t_end}),
-                     s.max_steps > 0 ? s.max_steps - solver.steps() : 0);
+                     s.max_steps > 0 ? s.max_steps - solver.steps() : 0, want_checkpoint && moving);
       if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
         last_progress = Clock::now();
         const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
@@ -556,7 +688,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
     }
     if (result.status != "steady") sample();
     if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
-    if (stop_signal) interrupted(result, diagnosis);
+    if (stopped) interrupted(result, diagnosis, checkpoints != nullptr, opt);
   } catch (const InstabilityError& e) {
     result.status = "unstable";
     diagnosis = e.what();
@@ -590,21 +722,31 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   return write_result(s, opt, out, solver, geometry.report, o);
 }
 
+// The steady loop's own state, which a restart continues.
+struct SteadyLoop {
+  long iteration = 0;
+  std::vector<std::vector<double>> residuals;  // every iteration's relative residual, per field
+};
+
 // Iterates the steady solver's fields to their tolerances (residual and the
 // estimated error of U_s), one time-series row per iteration in each
-// field's series; a field stops iterating once converged.
-template <int D, class Kernel>
+// field's series; a field stops iterating once converged. after_iteration
+// runs after each (checkpoints).
+template <int D, class Kernel, class After>
 std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Scene& s,
                                        const std::vector<std::unique_ptr<CsvWriter>>& series, bool progress,
-                                       Clock::time_point wall_start) {
+                                       Clock::time_point wall_start, SteadyLoop& loop, After&& after_iteration) {
   const int n = steady.fields();
   std::vector<SteadyReport> r(n);
-  std::vector<std::vector<double>> history(n);
+  std::vector<std::vector<double>>& history = loop.residuals;
+  history.resize(n);
   // Without run.steady_tolerance (0: off for the marching), 0.1 %.
   const double tolerance = s.steady_tolerance > 0 ? s.steady_tolerance : 1e-3;
   auto last_progress = Clock::now();
-  int open = n;
-  for (long k = 0; k < s.max_iterations && open > 0 && !stop_signal; ++k) {
+  int open = 0;
+  for (int f = 0; f < n; ++f) open += steady.active(f);
+  while (loop.iteration < s.max_iterations && open > 0 && !stop_signal) {
+    const long k = loop.iteration++;
     const std::vector<SteadyIteration>& its = steady.iterate();
     for (int f = 0; f < n; ++f) {
       if (!steady.active(f)) continue;
@@ -619,6 +761,7 @@ std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Sc
                        it.error_estimate < 0.5 * tolerance * std::abs(it.superficial);
       if (!it.finite || r[f].converged) steady.retire(f), --open;
     }
+    if (open > 0) after_iteration();
     if (progress && open > 0 && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
       last_progress = Clock::now();
       const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
@@ -654,7 +797,7 @@ std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Sc
 // groups of `group` (one set of particles, shared force passes).
 template <int D, class Kernel>
 std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>& forcings, const Geometry& geometry,
-                                  int group, Clock::time_point wall_start) {
+                                  int group, Clock::time_point wall_start, const Restart* restart) {
   std::vector<RunResult> results;
   const std::vector<std::string> columns = {"iteration",
                                             "force_evaluations",
@@ -676,19 +819,50 @@ std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>&
       for (int d = 0; d < D; ++d) g[d] = sj.body_force[d];
       scenes.push_back(sj);
       forces.push_back(g);
-      outs.push_back(std::make_unique<OutputDir>(forcings[j].options.output, forcings[j].options.overwrite));
-      series.push_back(std::make_unique<CsvWriter>(*outs.back(), "timeseries.csv", columns));
+      outs.push_back(
+          std::make_unique<OutputDir>(forcings[j].options.output, forcings[j].options.overwrite, restart != nullptr));
+      series.push_back(std::make_unique<CsvWriter>(*outs.back(), "timeseries.csv", columns,
+                                                   restart ? restart->state.text("steady.timeseries") : ""));
     }
     const RunOptions& opt = forcings[first].options;
-    const auto group_start = first == 0 ? wall_start : Clock::now();
+    auto group_start = first == 0 ? wall_start : Clock::now();
     Solver<D, Kernel> solver(scenes[0], geometry);
-    const auto loop_start = Clock::now();
+    // Before the steady solver takes views of the particles (the restore
+    // reorders them).
+    if (restart) solver.restore(restart->state);
+    auto loop_start = Clock::now();
     SteadySolver<D, Kernel> steady(solver,
                                    {base.anderson_depth, base.pseudo_steps, base.pseudo_sound_speed,
                                     kozeny_carman(geometry.report.porosity, geometry.report.specific_surface)},
                                    forces);
+    // Checkpoints (poresph run: one forcing) after an iteration, when due
+    // and when a signal stops the run.
+    SteadyLoop loop;
+    if (restart) {
+      const Archive& a = restart->state;
+      steady.restore(a);
+      loop.iteration = a.integer("steady.loop.iteration");
+      loop.residuals = {a.real_array("steady.loop.residuals")};
+      group_start -= seconds(a.real("run.wall_time_s"));
+      loop_start -= seconds(a.real("run.loop_time_s"));
+    }
+    std::unique_ptr<CheckpointSeries> checkpoints =
+        opt.checkpoints && count == 1 ? std::make_unique<CheckpointSeries>(*outs[0]) : nullptr;
+    CheckpointClock checkpoint_clock(base, 0.0);
+    auto after_iteration = [&] {
+      if (!checkpoints || !(stop_signal || checkpoint_clock.due(0.0))) return;
+      Archive a = checkpoint_header(scenes[0], "steady", group_start, loop_start);
+      solver.save(a);
+      steady.save(a);
+      a.texts["steady.timeseries"] = series[0]->text();
+      a.put("steady.loop.iteration", static_cast<long long>(loop.iteration));
+      a.reals["steady.loop.residuals"] = loop.residuals[0];
+      checkpoints->write(a);
+      checkpoint_clock.written(0.0);
+    };
     const bool progress = !opt.quiet && isatty(STDERR_FILENO);
-    const std::vector<SteadyReport> reports = solve_steady(steady, base, series, progress, group_start);
+    const std::vector<SteadyReport> reports =
+        solve_steady(steady, base, series, progress, group_start, loop, after_iteration);
     if (progress) std::fprintf(stderr, "\n");
     for (std::size_t j = 0; j < count; ++j) {
       const Scene& s = scenes[j];
@@ -699,7 +873,8 @@ std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>&
       o.stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, solver.box().volume());
       o.result.status = reports[j].converged ? "steady" : "not converged";
       if (!reports[j].converged) o.result.exit_code = 5, o.diagnosis = reports[j].diagnosis;
-      if (!reports[j].converged && stop_signal) interrupted(o.result, o.diagnosis);
+      if (!reports[j].converged && stop_signal)
+        interrupted(o.result, o.diagnosis, checkpoints != nullptr, forcings[first + j].options);
       // A steady state past the density bound is no weakly compressible answer.
       const double deviation = max_density_deviation<D>(solver);
       if (reports[j].converged && deviation > s.density_bound) {
@@ -740,6 +915,11 @@ Scene shared_geometry_scene(const Scene& base, const std::vector<Forcing>& forci
 template <int D, class Kernel>
 std::vector<RunResult> run(const Scene& base, const std::vector<Forcing>& forcings) {
   const auto wall_start = Clock::now();
+  const RunOptions& first = forcings[0].options;
+  std::unique_ptr<Restart> restart;
+  if (!first.restart.empty())
+    restart =
+        std::make_unique<Restart>(load_restart(base, first, base.solver == SolverKind::Steady ? "steady" : "march"));
   const Scene shared = shared_geometry_scene(base, forcings);
   const Geometry geometry = checked_geometry(shared, forcings[0].options.summary);
   // The forcings with a path (a forcing percolates along an axis it pushes).
@@ -758,12 +938,13 @@ std::vector<RunResult> run(const Scene& base, const std::vector<Forcing>& forcin
     const double have = available_memory();
     int group = base.side_by_side ? static_cast<int>(open.size()) : 1;
     while (group > 1 && have > 0 && memory_estimate(geometry.report, base, group) > have) --group;
-    solved = run_steady<D, Kernel>(base, open, geometry, std::max(group, 1), wall_start);
+    solved = run_steady<D, Kernel>(base, open, geometry, std::max(group, 1), wall_start, restart.get());
   } else {
     for (const auto& f : open) {
       Scene s = base;
       s.body_force = f.body_force;
-      solved.push_back(run_march<D, Kernel>(s, f.options, geometry, &f == &open[0] ? wall_start : Clock::now()));
+      solved.push_back(
+          run_march<D, Kernel>(s, f.options, geometry, &f == &open[0] ? wall_start : Clock::now(), restart.get()));
     }
   }
   std::vector<RunResult> results(forcings.size());

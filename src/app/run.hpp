@@ -13,6 +13,12 @@ struct RunOptions {
   bool overwrite = false;
   bool quiet = false;
   bool summary = true;  // print the run's summary on stdout
+  // poresph run: write checkpoints (run.checkpoint_interval,
+  // run.checkpoint_wall_interval, and at SIGINT / SIGTERM).
+  bool checkpoints = false;
+  // A run's output directory to continue from its newest checkpoint (the
+  // output goes on in it).
+  std::string restart;
 };
 
 // What a finished run measured (along the body force where one is set).
@@ -60,9 +66,10 @@ Geometry checked_geometry(const Scene& scene, bool print);
 RunResult run_scene(const Scene& scene, const RunOptions& options);
 
 // SIGINT and SIGTERM ask a run to stop: it finishes its current batch of
-// steps or iteration, writes its time series and result.json with status
-// "interrupted", and returns exit code 128 + the signal (130, 143). A second
-// signal kills at once.
+// steps or iteration (moving particles: up to the next neighbour rebuild),
+// writes a checkpoint (poresph run), its time series and result.json with
+// status "interrupted", and returns exit code 128 + the signal (130, 143). A
+// second signal kills at once.
 void install_stop_handlers();
 
 // One body force of a run and where its output goes.

@@ -23,7 +23,7 @@ std::string os_error() { return std::strerror(errno); }
 
 }  // namespace
 
-OutputDir::OutputDir(const std::string& path, bool overwrite) : path_(path) {
+OutputDir::OutputDir(const std::string& path, bool overwrite, bool resume) : path_(path) {
   std::error_code ec;
   if (fs::exists(path, ec) && !fs::is_directory(path, ec)) throw OutputError(path + ": exists and is not a directory");
   if (!fs::exists(path, ec) && !fs::create_directories(path, ec))
@@ -38,6 +38,13 @@ OutputDir::OutputDir(const std::string& path, bool overwrite) : path_(path) {
     ::close(lock_);
     lock_ = -1;
     throw OutputError(path + ": output directory is in use by another poresph run");
+  }
+  if (resume) {
+    if (had_marker) return;
+    std::remove(mark.c_str());
+    ::close(lock_);
+    lock_ = -1;
+    throw OutputError(path + ": not a poresph output directory (no " + std::string(marker) + " file)");
   }
   // poresph's own: the marker, or (output of versions before it) a summary
   // that only poresph writes.
@@ -85,19 +92,32 @@ void OutputDir::write_atomic(const std::string& name, const std::string& content
   if (ec) throw WriteError(file(name) + ": rename failed: " + ec.message());
 }
 
-CsvWriter::CsvWriter(const OutputDir& dir, const std::string& name, const std::vector<std::string>& columns)
+CsvWriter::CsvWriter(const OutputDir& dir, const std::string& name, const std::vector<std::string>& columns,
+                     const std::string& resume_text)
     : final_(dir.file(name)), part_(dir.file(name + ".part")), out_(part_) {
   if (!out_) throw WriteError(part_ + ": cannot open for writing: " + os_error());
-  for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
-  out_ << "\n";
-  out_.precision(10);
+  if (!resume_text.empty()) {
+    put(resume_text);
+    return;
+  }
+  std::string header;
+  for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  put(header + "\n");
+}
+
+void CsvWriter::put(const std::string& text) {
+  out_ << text << std::flush;  // flushed: `tail -f` follows the run
+  if (!out_) throw WriteError(part_ + ": write failed: " + os_error());
+  text_ += text;
 }
 
 void CsvWriter::row(const std::vector<double>& values, const std::string& text_column) {
-  for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << values[i];
-  if (!text_column.empty()) out_ << "," << text_column;
-  out_ << "\n";
-  if (!out_) throw WriteError(part_ + ": write failed: " + os_error());
+  std::ostringstream line;
+  line.precision(10);
+  for (std::size_t i = 0; i < values.size(); ++i) line << (i ? "," : "") << values[i];
+  if (!text_column.empty()) line << "," << text_column;
+  line << "\n";
+  put(line.str());
 }
 
 void CsvWriter::close() {
@@ -119,6 +139,12 @@ bool write_dataset(hid_t file, const char* name, hid_t type, const void* data, i
   return (set < 0 || H5Dclose(set) >= 0) && (space < 0 || H5Sclose(space) >= 0) && ok;
 }
 
+std::string snapshot_name(int index) {
+  char name[64];
+  std::snprintf(name, sizeof name, "snapshot_%06d.h5", index);
+  return name;
+}
+
 bool write_attribute(hid_t file, const char* name, hid_t type, const void* value) {
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t attr = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
@@ -129,15 +155,14 @@ bool write_attribute(hid_t file, const char* name, hid_t type, const void* value
 }  // namespace
 
 void SnapshotSeries::write(const SnapshotData& d) {
-  char name[64];
-  std::snprintf(name, sizeof name, "snapshot_%06d.h5", count());
+  const std::string name = snapshot_name(count());
   // The file is built in memory (HDF5's core driver, no backing store) and
   // written by write_atomic: HDF5 never meets a failing disk (after a failed
   // close it crashed at exit), and a write error is one checked line.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // no HDF5 error stack on stderr
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_fapl_core(fapl, 1 << 20, 0);
-  const hid_t file = H5Fcreate(name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  const hid_t file = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
   if (file < 0) throw WriteError(dir_.file(name) + ": HDF5 cannot create the snapshot in memory");
   bool ok = write_dataset(file, "position", H5T_NATIVE_DOUBLE, d.position.data(), d.n, 3);
@@ -156,7 +181,34 @@ void SnapshotSeries::write(const SnapshotData& d) {
   if (!ok) throw WriteError(dir_.file(name) + ": HDF5 failed to build the snapshot");
   dir_.write_atomic(name, image);
   entries_.push_back({name, d.time, d.n});
+  write_index();
+}
 
+void SnapshotSeries::save(Archive& a) const {
+  auto& t = a.reals["snapshots.time"];
+  auto& n = a.integers["snapshots.n"];
+  t.clear(), n.clear();
+  for (const auto& e : entries_) t.push_back(e.time), n.push_back(e.n);
+}
+
+void SnapshotSeries::restore(const Archive& a) {
+  const auto& t = a.real_array("snapshots.time");
+  const auto& n = a.integer_array("snapshots.n");
+  if (t.size() != n.size()) throw ArchiveError("'snapshots.*' is malformed");
+  entries_.clear();
+  std::error_code ec;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const std::string name = snapshot_name(static_cast<int>(i));
+    if (!fs::exists(dir_.file(name), ec))
+      throw ArchiveError(dir_.file(name) + " is missing: the checkpoint's snapshots must stay in place");
+    entries_.push_back({name, t[i], static_cast<int>(n[i])});
+  }
+  // Snapshots after the checkpoint: the continued run writes its own.
+  for (int i = count(); fs::exists(dir_.file(snapshot_name(i)), ec); ++i) fs::remove(dir_.file(snapshot_name(i)), ec);
+  if (!entries_.empty()) write_index();
+}
+
+void SnapshotSeries::write_index() const {
   // The XDMF index lists every snapshot so far: points with attributes.
   std::ostringstream x;
   x.precision(12);

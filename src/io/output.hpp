@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/archive.hpp"
+
 namespace poresph {
 
 // An output directory that cannot be used (exit 2 before any work).
@@ -25,10 +27,11 @@ struct WriteError : OutputError {
 // Refuses an existing non-empty directory unless `overwrite`, which then
 // removes everything in it first; a directory that is not poresph's (no
 // marker and no result.json, tensor.json, permeability.json or
-// convergence.csv) is never emptied.
+// convergence.csv) is never emptied. `resume` (a restart) takes an existing
+// poresph directory as it is.
 class OutputDir {
  public:
-  OutputDir(const std::string& path, bool overwrite);
+  OutputDir(const std::string& path, bool overwrite, bool resume = false);
   ~OutputDir();
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
@@ -42,15 +45,21 @@ class OutputDir {
   int lock_ = -1;  // file descriptor of the locked marker
 };
 
-// A CSV file written row by row to name.part and renamed by close().
+// A CSV file written row by row to name.part, flushed at each row, and
+// renamed by close(). A restarted run starts from the text() its
+// checkpoint saved (header included) instead of the header.
 class CsvWriter {
  public:
-  CsvWriter(const OutputDir& dir, const std::string& name, const std::vector<std::string>& columns);
+  CsvWriter(const OutputDir& dir, const std::string& name, const std::vector<std::string>& columns,
+            const std::string& resume_text = "");
   void row(const std::vector<double>& values, const std::string& text_column = "");
   void close();
+  // Everything written so far.
+  const std::string& text() const { return text_; }
 
  private:
-  std::string final_, part_;
+  void put(const std::string& line);
+  std::string final_, part_, text_;
   std::ofstream out_;
 };
 
@@ -70,8 +79,13 @@ class SnapshotSeries {
   explicit SnapshotSeries(const OutputDir& dir) : dir_(dir) {}
   void write(const SnapshotData& data);
   int count() const { return static_cast<int>(entries_.size()); }
+  // The snapshots so far, for a checkpoint; restore() takes them back,
+  // checks their files are there, removes later ones and rewrites the index.
+  void save(Archive& a) const;
+  void restore(const Archive& a);
 
  private:
+  void write_index() const;
   struct Entry {
     std::string file;
     double time;

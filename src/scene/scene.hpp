@@ -2,6 +2,7 @@
 // A run's complete description, in SI units, independent of the file format.
 // Every field has the default a scene file may omit (see cases/README.md).
 #include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct Scene {
   std::shared_ptr<const VoxelImage> image;
   double image_porosity = -1.0;  // pore fraction of the image as read and cropped
   std::string origin;            // the scene file, for messages
+  // Every key of the file after --set overrides and its TOML value text
+  // ("run.end_time" -> "0.5"): a restart is checked against them.
+  std::map<std::string, std::string> keys;
 
   // Fluid
   double rho0 = 1000.0;                       // reference density [kg/m^3]
@@ -85,10 +89,12 @@ struct Scene {
   int anderson_depth = 16;
   bool side_by_side = true;  // steady solver: several forcings solved together, sharing force passes
   int pseudo_steps = 1;
-  double pseudo_sound_speed = 0.0;  // c' [m/s]; 0: nu pi / (longest cell side)
-  double t_end = 0.0;               // simulated time [s]
-  long max_steps = 0;               // 0: no step limit
-  int guard_interval = 20;          // steps between checks for fluid inside solids
+  double pseudo_sound_speed = 0.0;        // c' [m/s]; 0: nu pi / (longest cell side)
+  double t_end = 0.0;                     // simulated time [s]
+  long max_steps = 0;                     // 0: no step limit
+  int guard_interval = 20;                // steps between checks for fluid inside solids
+  double checkpoint_interval = 0.0;       // simulated time between checkpoints [s]; 0: none
+  double checkpoint_wall_interval = 0.0;  // wall-clock time between checkpoints [s]; 0: none
   // Stop at steady state of the superficial velocity along the forcing:
   // relative tolerance (0: run to t_end), window [s] (0: adaptive, from the
   // cell's viscous time and the fitted time constant), method.

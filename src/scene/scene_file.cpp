@@ -149,6 +149,11 @@ const std::vector<Key>& schema() {
        "fit (stop when the extrapolated u_inf of u = u_inf - A exp(-t/tau) has converged) or plain (two "
        "consecutive window means agree)."},
       {"run.guard_interval", "integer", "", "20", "Steps between checks for fluid particles inside solids."},
+      {"run.checkpoint_interval", "number", "s", "0 (none)",
+       "poresph run, marching: write a restartable checkpoint every this much simulated time (the last two are "
+       "kept; poresph run CASE --restart DIR continues)."},
+      {"run.checkpoint_wall_interval", "number", "s", "0 (none)",
+       "poresph run: write a checkpoint every this many seconds of wall-clock time (marching or steady solver)."},
       {"output.sample_interval", "number", "s", "end_time / 200, at most window / 5",
        "Interval of the time-series rows."},
       {"output.snapshot_interval", "number", "s", "0 (none)", "Interval of HDF5 particle snapshots."},
@@ -447,6 +452,34 @@ const char* to_string(KernelType k) {
 }
 const char* to_string(WallModel w) { return w == WallModel::Dummy ? "dummy" : "paper"; }
 const char* to_string(ViscosityForm v) { return v == ViscosityForm::Morris ? "morris" : "cleary"; }
+
+namespace {
+
+// Every value of the document as "table.key" (arrays of tables as
+// "grain[0].diameter") and its TOML text.
+void flatten(const toml::table& t, const std::string& prefix, std::map<std::string, std::string>& out) {
+  for (const auto& [key, node] : t) {
+    const std::string path = prefix + std::string(key.str());
+    if (const auto* sub = node.as_table()) {
+      flatten(*sub, path + ".", out);
+    } else if (const auto* arr = node.as_array(); arr && arr->is_array_of_tables()) {
+      for (std::size_t i = 0; i < arr->size(); ++i)
+        flatten(*arr->get(i)->as_table(), path + "[" + std::to_string(i) + "].", out);
+    } else {
+      std::ostringstream text;
+      node.visit([&](const auto& v) { text << v; });
+      out[path] = text.str();
+    }
+  }
+}
+
+std::map<std::string, std::string> flattened_keys(const toml::table& root) {
+  std::map<std::string, std::string> keys;
+  flatten(root, "", keys);
+  return keys;
+}
+
+}  // namespace
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
   toml::table root;
@@ -784,6 +817,14 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto n = get("run", "steady_method"))
     s.steady_method =
         r.choice(n, "run.steady_method", std::map<std::string, std::string>{{"fit", "fit"}, {"plain", "plain"}});
+  if (auto n = get("run", "checkpoint_interval")) {
+    s.checkpoint_interval = positive(n, "run.checkpoint_interval");
+    if (s.solver == SolverKind::Steady)
+      r.error("run.checkpoint_interval",
+              "the steady solver has no simulated time: give run.checkpoint_wall_interval instead");
+  }
+  if (auto n = get("run", "checkpoint_wall_interval"))
+    s.checkpoint_wall_interval = positive(n, "run.checkpoint_wall_interval");
   if (auto n = get("output", "sample_interval")) s.sample_interval = positive(n, "output.sample_interval");
   if (auto n = get("output", "snapshot_interval")) s.snapshot_interval = positive(n, "output.snapshot_interval");
   if (auto n = get("output", "plane_velocities")) s.plane_velocities = r.boolean(n, "output.plane_velocities");
@@ -797,6 +838,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       r.error("fluid.sound_speed", "auto needs a body force or a moving wall to size the pressure differences");
   }
   validate_scene(s, path);
+  s.keys = flattened_keys(root);
   return s;
 }
 

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/archive_views.hpp"
 #include "core/config.hpp"
 #include "geometry/lattice.hpp"
 #include "geometry/shapes.hpp"
@@ -62,8 +63,10 @@ class Solver {
   void step(double dt_cap = 1e300);
   // Advances until time() reaches t_stop (the last step is cut to land on
   // it) or max_steps more steps were taken (0: no limit), reading the step
-  // state back once per batch of steps; throws InstabilityError.
-  void advance(double t_stop, long max_steps = 0);
+  // state back once per batch of steps; throws InstabilityError. With
+  // return_at_rebuild it also returns right after a neighbour rebuild
+  // (just_rebuilt()); calling it again continues the same steps.
+  void advance(double t_stop, long max_steps = 0, bool return_at_rebuild = false);
 
   const Scene& scene() const { return scene_; }
   const SphModel<D, Kernel>& model() const { return model_; }
@@ -114,6 +117,18 @@ class Solver {
   void evaluate_wall_state();
   // Bins (and, when enabled, reorders) the particles.
   void rebuild_neighbors();
+  // advance() stopped at a neighbour rebuild (return_at_rebuild) and has
+  // taken no step since: the state a checkpoint of moving particles needs.
+  bool just_rebuilt() const { return just_rebuilt_; }
+
+  // The restartable state under "solver.*": every particle field, the step
+  // state and the counters.
+  void save(Archive& a) const;
+  // Restores a state saved by a solver of the same scene: the particles as
+  // saved, the neighbour structures rebuilt on them (the cell order comes
+  // out the same: the binning is deterministic), then the step state.
+  // Throws ArchiveError when the particles are not this scene's.
+  void restore(const Archive& a);
 
  private:
   // Calls f with the view of the scene's neighbour search.
@@ -152,6 +167,7 @@ class Solver {
   long wall_launches_ = 0;
   long enqueued_ = 0;
   long syncs_ = 0;
+  bool just_rebuilt_ = false;
   double skin_ = 0.0;
 };
 

@@ -275,15 +275,24 @@ void Solver<D, Kernel, ExecSpace>::sync() {
 }
 
 template <int D, class Kernel, class ExecSpace>
-void Solver<D, Kernel, ExecSpace>::advance(double t_stop, long max_steps) {
+void Solver<D, Kernel, ExecSpace>::advance(double t_stop, long max_steps, bool return_at_rebuild) {
   const long start = steps();
   for (;;) {
     const int status = host_state_().status;
     if (status >= NonFinite) fail(static_cast<StepStatus>(status));
-    if (status == NeedsRebuild)
+    if (status == NeedsRebuild) {
       rebuild_neighbors();
-    else if (time() >= t_stop * (1 - 1e-12))
+      if (return_at_rebuild) {
+        // The host copy catches up with the device's (SkinRestored).
+        host_state_().status = Running;
+        host_state_().drift = 0.0;
+        just_rebuilt_ = true;
+        return;
+      }
+    } else if (time() >= t_stop * (1 - 1e-12)) {
       return;
+    }
+    just_rebuilt_ = false;
     long n = batch_size(t_stop);
     if (max_steps > 0) {
       if (steps() - start >= max_steps) return;
@@ -292,6 +301,67 @@ void Solver<D, Kernel, ExecSpace>::advance(double t_stop, long max_steps) {
     for (long k = 0; k < n; ++k) enqueue_step(t_stop);
     sync();
   }
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::save(Archive& a) const {
+  put_view(a, "solver.x", p_.x);
+  put_view(a, "solver.v", p_.v);
+  put_view(a, "solver.a", p_.a);
+  put_view(a, "solver.rho", p_.rho);
+  put_view(a, "solver.drho", p_.drho);
+  put_view(a, "solver.p", p_.p);
+  put_view(a, "solver.inv_rho", p_.inv_rho);
+  put_view(a, "solver.p_over_rho2", p_.p_over_rho2);
+  put_view(a, "solver.v_start", p_.v_start);
+  put_view(a, "solver.rho_start", p_.rho_start);
+  put_view(a, "solver.type", p_.type);
+  put_view(a, "solver.id", p_.id);
+  const StepState& s = host_state_();
+  a.reals["solver.step_state"] = {s.time, s.dt, s.v2, s.a2, s.density_deviation, s.drift};
+  a.integers["solver.step_state"] = {s.steps, s.limiter, s.status};
+  a.integers["solver.counters"] = {rebuilds_, wall_launches_, enqueued_, syncs_};
+}
+
+template <int D, class Kernel, class ExecSpace>
+void Solver<D, Kernel, ExecSpace>::restore(const Archive& a) {
+  // The same lattice: each particle (by its creation index) of the same type.
+  auto fresh_type = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.type);
+  auto fresh_id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.id);
+  const auto& type = a.integer_array("solver.type");
+  const auto& id = a.integer_array("solver.id");
+  if (static_cast<int>(type.size()) != p_.n || id.size() != type.size())
+    throw ArchiveError("the checkpoint holds " + std::to_string(type.size()) + " particles, this scene " +
+                       std::to_string(p_.n));
+  std::vector<int> type_of(p_.n);
+  for (int i = 0; i < p_.n; ++i) type_of[fresh_id(i)] = fresh_type(i);
+  for (std::size_t i = 0; i < type.size(); ++i)
+    if (id[i] < 0 || id[i] >= p_.n || type_of[id[i]] != type[i])
+      throw ArchiveError(
+          "the checkpoint's solid particles differ from this scene's geometry (an image or grain "
+          "file changed?)");
+  get_view(a, "solver.x", p_.x);
+  get_view(a, "solver.v", p_.v);
+  get_view(a, "solver.a", p_.a);
+  get_view(a, "solver.rho", p_.rho);
+  get_view(a, "solver.drho", p_.drho);
+  get_view(a, "solver.p", p_.p);
+  get_view(a, "solver.inv_rho", p_.inv_rho);
+  get_view(a, "solver.p_over_rho2", p_.p_over_rho2);
+  get_view(a, "solver.v_start", p_.v_start);
+  get_view(a, "solver.rho_start", p_.rho_start);
+  get_view(a, "solver.type", p_.type);
+  get_view(a, "solver.id", p_.id);
+  rebuild_neighbors();
+  const auto& r = a.real_array("solver.step_state");
+  const auto& n = a.integer_array("solver.step_state");
+  const auto& c = a.integer_array("solver.counters");
+  if (r.size() != 6 || n.size() != 3 || c.size() != 4) throw ArchiveError("'solver.step_state' is malformed");
+  StepState& s = host_state_();
+  s.time = r[0], s.dt = r[1], s.v2 = r[2], s.a2 = r[3], s.density_deviation = r[4], s.drift = r[5];
+  s.steps = n[0], s.limiter = static_cast<int>(n[1]), s.status = static_cast<int>(n[2]);
+  Kokkos::deep_copy(state_, host_state_);
+  rebuilds_ = c[0], wall_launches_ = c[1], enqueued_ = c[2], syncs_ = c[3];
 }
 
 template <int D, class Kernel, class ExecSpace>

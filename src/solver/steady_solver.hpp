@@ -187,6 +187,52 @@ class SteadySolver {
     return last_;
   }
 
+  // The restartable state under "steady.*": every field's iterate, Anderson
+  // history and error-estimate samples.
+  void save(Archive& a) const {
+    a.put("steady.passes", static_cast<long long>(passes_));
+    a.put("steady.fields", static_cast<long long>(fields_.size()));
+    for (std::size_t k = 0; k < fields_.size(); ++k) {
+      const Field& f = fields_[k];
+      const std::string pre = "steady." + std::to_string(k) + ".";
+      put_view(a, pre + "x", f.x);
+      put_view(a, pre + "x_prev", f.x_prev);
+      put_view(a, pre + "f_prev", f.f_prev);
+      put_view(a, pre + "dx", f.dx);
+      put_view(a, pre + "df", f.df);
+      a.reals[pre + "gram"] = std::vector<double>(f.gram.data(), f.gram.data() + f.gram.size());
+      a.integers[pre + "counters"] = {f.k, f.evaluations, f.active};
+      auto& h = a.reals[pre + "history"];
+      h.clear();
+      for (const Sample& x : f.history) h.insert(h.end(), {x.superficial, x.residual, x.estimate});
+    }
+  }
+  // Restores a state saved by a solver of the same scene and settings.
+  void restore(const Archive& a) {
+    if (a.integer("steady.fields") != static_cast<long long>(fields_.size()))
+      throw ArchiveError("the checkpoint holds " + std::to_string(a.integer("steady.fields")) +
+                         " steady fields, this run " + std::to_string(fields_.size()));
+    passes_ = a.integer("steady.passes");
+    for (std::size_t k = 0; k < fields_.size(); ++k) {
+      Field& f = fields_[k];
+      const std::string pre = "steady." + std::to_string(k) + ".";
+      get_view(a, pre + "x", f.x);
+      get_view(a, pre + "x_prev", f.x_prev);
+      get_view(a, pre + "f_prev", f.f_prev);
+      get_view(a, pre + "dx", f.dx);
+      get_view(a, pre + "df", f.df);
+      const auto& gram = a.real_array(pre + "gram");
+      const auto& c = a.integer_array(pre + "counters");
+      const auto& h = a.real_array(pre + "history");
+      if (gram.size() != static_cast<std::size_t>(f.gram.size()) || c.size() != 3 || h.size() % 3 != 0)
+        throw ArchiveError("'" + pre + "*' is malformed");
+      std::copy(gram.begin(), gram.end(), f.gram.data());
+      f.k = c[0], f.evaluations = c[1], f.active = c[2] != 0;
+      f.history.clear();
+      for (std::size_t j = 0; j < h.size(); j += 3) f.history.push_back({h[j], h[j + 1], h[j + 2]});
+    }
+  }
+
   // Leaves field k's last measured iterate x_k in the particles' own arrays,
   // with its forces (and wall state) evaluated under its body force.
   void finish(int k) {

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Faults a hostile but realistic user meets: bad command lines, a second run
 into one output directory, --overwrite, a full disk, SIGINT/SIGTERM, JSON
-that must parse. Each check prints what it measured; exit 1 on a failure.
+that must parse, checkpoint and restart. Each check prints what it measured;
+exit 1 on a failure.
 
 usage: faults.py POREPH WORKDIR TEST
-TEST is one of: options, directory, disk, signals, json.
+TEST is one of: options, directory, disk, signals, json, restart.
 """
 import glob
 import json
@@ -198,5 +199,125 @@ def json_files():
           "undefined values are null in result.json")
 
 
-{"options": options, "directory": directory, "disk": disk, "signals": signals, "json": json_files}[TEST]()
+TIMING = {"wall_time_s", "loop_time_s", "particle_steps_per_s", "build_time_s", "state_readbacks"}
+
+
+def same_numbers(a, b, tol):
+    """a and b (parsed JSON or CSV cells) equal, numbers to a relative tol."""
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(k in TIMING or same_numbers(a[k], b[k], tol) for k in a)
+    if isinstance(a, list):
+        return len(a) == len(b) and all(same_numbers(x, y, tol) for x, y in zip(a, b))
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or abs(a - b) <= tol * max(abs(a), abs(b))
+    return a == b
+
+
+def csv_cells(path):
+    cells = []
+    for line in open(path).read().splitlines()[1:]:
+        for c in line.split(","):
+            try:
+                cells.append(float(c))
+            except ValueError:
+                cells.append(c)
+    return cells
+
+
+def same_run(a, b, what):
+    """The output of a run continued from a checkpoint equals the continuous
+    run's: bit for bit on Serial, to 1e-12 elsewhere (the issue's bar)."""
+    ra = json.load(open(os.path.join(a, "result.json")))
+    rb = json.load(open(os.path.join(b, "result.json")))
+    tol = 0.0 if "Serial" in ra["backend"] else 1e-12
+    ts = same_numbers(csv_cells(os.path.join(a, "timeseries.csv")), csv_cells(os.path.join(b, "timeseries.csv")), tol)
+    res = same_numbers(ra, rb, tol)
+    snaps = sorted(os.path.basename(f) for f in glob.glob(os.path.join(a, "snapshot_*.h5")))
+    snap_ok = snaps == sorted(os.path.basename(f) for f in glob.glob(os.path.join(b, "snapshot_*.h5")))
+    for name in snaps if snap_ok else []:
+        with h5py.File(os.path.join(a, name)) as fa, h5py.File(os.path.join(b, name)) as fb:
+            for k in fa:
+                x, y = fa[k][...], fb[k][...]
+                snap_ok = snap_ok and x.shape == y.shape and (abs(x - y) <= tol * abs(x).max()).all()
+    rows = len(open(os.path.join(a, "timeseries.csv")).read().splitlines()) - 1
+    check(ts and res and snap_ok and rb["status"] == ra["status"],
+          f"{what}: restarted = continuous ({'bit for bit' if tol == 0 else 'to 1e-12'}): time series ({rows} rows) "
+          f"{ts}, result.json {res}, {len(snaps)} snapshots {snap_ok}; k = {ra.get('permeability', {}).get('k_darcy_m2')}"
+          f" / {rb.get('permeability', {}).get('k_darcy_m2')}")
+
+
+def interrupted_and_restarted(case, sets, name, stop=signal.SIGINT, after="checkpoint_000002.h5"):
+    """Runs `case` once through, then again stopped by `stop` once `after`
+    exists, restarts that one and compares."""
+    args = []
+    for kv in sets:
+        args += ["--set", kv]
+    whole, cut = os.path.join(WORK, name + "_whole"), os.path.join(WORK, name + "_cut")
+    p = run(["run", case, "-o", whole, "-q"] + args)
+    check(p.returncode == 0, f"{name}: continuous run, exit {p.returncode}")
+    q = subprocess.Popen([EXE, "run", case, "-o", cut, "-q"] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
+    wait_for(os.path.join(cut, after))
+    q.send_signal(stop)
+    _, err = q.communicate(timeout=120)
+    if stop == signal.SIGINT:
+        r = json.load(open(os.path.join(cut, "result.json")))
+        check(q.returncode == 130 and r["status"] == "interrupted" and "--restart " + cut in err and one_line(err),
+              f"{name}: SIGINT: exit {q.returncode}, {err.strip()!r}")
+    else:
+        check(q.returncode == -stop, f"{name}: killed by {stop.name} (exit {q.returncode})")
+    p = run(["run", case, "--restart", cut, "-q"] + args)
+    check(p.returncode == 0, f"{name}: restart, exit {p.returncode} {p.stderr.strip()!r}")
+    same_run(whole, cut, name)
+    return whole, cut
+
+
+def restart():
+    cases = os.path.join(HERE, "..", "..", "cases")
+    march = ["run.end_time=0.15", "run.checkpoint_interval=0.01", "output.snapshot_interval=0.02",
+             "numerics.particles=fixed"]
+    _, cut = interrupted_and_restarted(SMOKE, march, "march")
+    kept = sorted(os.path.basename(f) for f in glob.glob(os.path.join(cut, "checkpoint_*.h5")))
+    check(len(kept) == 2, f"the last two checkpoints are kept: {kept}")
+    interrupted_and_restarted(SMOKE, march[:-1], "moving")
+    interrupted_and_restarted(SMOKE, march, "killed", stop=signal.SIGKILL)
+    interrupted_and_restarted(os.path.join(cases, "cylinder-2d-0.064.toml"), ["run.checkpoint_wall_interval=0.05"],
+                              "steady", after="checkpoint_000003.h5")
+
+    # An unreadable newest checkpoint: the one before it continues the run.
+    newest = sorted(glob.glob(os.path.join(cut, "checkpoint_*.h5")))[-1]
+    whole = cut.replace("_cut", "_whole")
+    shutil.copytree(cut, cut + "2")
+    open(newest.replace(cut, cut + "2"), "w").write("truncated")
+    args = sum((["--set", kv] for kv in march), [])
+    p = run(["run", SMOKE, "--restart", cut + "2", "-q"] + args)
+    check(p.returncode == 0 and "unreadable" in p.stderr, f"a truncated newest checkpoint: the one before it is used "
+                                                          f"(exit {p.returncode}, {p.stderr.strip()!r})")
+    same_run(whole, cut + "2", "from the older checkpoint")
+
+    # Refusals: one line, exit 2, the key named.
+    p = run(["run", SMOKE, "--restart", cut, "-q", "--set", "fluid.viscosity=2"] + args)
+    check(p.returncode == 2 and "'fluid.viscosity'" in p.stderr and one_line(p.stderr),
+          f"a changed key: exit {p.returncode}, {p.stderr.strip()!r}")
+    p = run(["run", SMOKE, "--restart", cut, "-q"] + args[:-2])
+    check(p.returncode == 2 and "'numerics.particles'" in p.stderr and one_line(p.stderr),
+          f"a key left out: exit {p.returncode}, {p.stderr.strip()!r}")
+    empty = os.path.join(WORK, "empty")
+    os.makedirs(empty)
+    p = run(["run", SMOKE, "--restart", empty, "-q"])
+    check(p.returncode == 2 and "no readable checkpoint" in p.stderr and one_line(p.stderr),
+          f"no checkpoint: exit {p.returncode}, {p.stderr.strip()!r}")
+    p = run(["run", SMOKE, "--restart", cut, "--overwrite"] + args)
+    check(p.returncode == 2 and one_line(p.stderr), f"--restart with --overwrite: exit {p.returncode}, "
+                                                    f"{p.stderr.strip()!r}")
+    p = run(["run", SMOKE, "--restart", cut, "-q", "--set", "resolution.spacing=0.00025"] + args)
+    check(p.returncode == 2 and "'resolution.spacing'" in p.stderr, f"another resolution: exit {p.returncode}")
+    p = run(["check", SMOKE, "--set", "run.solver=steady", "--set", "numerics.particles=fixed", "--set",
+             "run.checkpoint_interval=1"])
+    check(p.returncode == 2 and "checkpoint_wall_interval" in p.stderr,
+          f"steady solver with a simulated-time interval: exit {p.returncode}, {p.stderr.strip()!r}")
+
+
+{"options": options, "directory": directory, "disk": disk, "signals": signals, "json": json_files,
+ "restart": restart}[TEST]()
 sys.exit(1 if failures else 0)

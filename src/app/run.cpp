@@ -277,7 +277,8 @@ Geometry checked_geometry(const Scene& s, bool print) {
     msg.precision(3);
     msg << s.origin << ": key 'resolution.spacing': the run needs about " << need / 1e9 << " GB for "
         << r.fluid + r.solid_particles << " particles, the machine has " << have / 1e9
-        << " GB available; coarsen the lattice";
+        << " GB available; coarsen the lattice"
+        << (s.h_ratio > Scene{}.h_ratio ? " or lower numerics.h_over_dx (a wider kernel, longer neighbour lists)" : "");
     throw SceneError(msg.str());
   }
   return geometry;

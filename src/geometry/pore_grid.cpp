@@ -414,12 +414,22 @@ double kozeny_carman(double porosity, double specific_surface) {
 }
 
 double memory_estimate(const GeometryReport& r, const Scene& s, int fields) {
-  // Peak resident memory per particle of a marching run, host copies and
-  // neighbour list included: 750 B in 3D (perf/image_scale.sh: 749 and 724
-  // at 128^3 and 256^3), scaled from the harness's 577 B for 242 B in 2D;
-  // the steady solver adds per field 2 m + 4 vectors of D + 1 values per
-  // particle, and a flow field (2 D + 5 values) for each beyond the first.
-  const double per_particle = s.dim == 3 ? 750.0 : 315.0;
+  // Peak resident memory per particle of a marching run, host copies
+  // included: 750 B in 3D (perf/image_scale.sh: 749 and 724 at 128^3 and
+  // 256^3), scaled from the harness's 577 B for 242 B in 2D, at the default
+  // kernel, h and skin. Of that, the Verlet list holds 4 B per neighbour
+  // slot: the lattice points within the support plus skin, V_D (R / dx)^D
+  // with 1/8 headroom (441 B in 3D, 116 B in 2D at R = 2.86 dx); it scales
+  // with the scene's R. The steady solver adds per field 2 m + 4 vectors of
+  // D + 1 values per particle, and a flow field (2 D + 5 values) for each
+  // beyond the first.
+  auto list_bytes = [&](double reach) {
+    const double volume = s.dim == 3 ? 4.0 / 3.0 * M_PI * reach * reach * reach : M_PI * reach * reach;
+    return 4.0 * 1.125 * volume;
+  };
+  const double fixed = (s.dim == 3 ? 750.0 : 315.0) - list_bytes(2.6 * 1.1);
+  const double reach = kernel_support(s) * (1 + s.skin_ratio) / s.dx;
+  const double per_particle = fixed + (s.neighbors == NeighborSearch::Verlet ? list_bytes(reach) : 0.0);
   const double steady = s.solver == SolverKind::Steady ? (2.0 * s.anderson_depth + 4) * (s.dim + 1) * 8.0 : 0.0;
   const double field = (2.0 * s.dim + 5) * 8.0;
   return (per_particle + fields * steady + (fields - 1) * field) * double(r.fluid + r.solid_particles);

@@ -202,6 +202,16 @@ foreach(fault options directory disk signals json restart)
   add_test(NAME ${POREPH_BACKEND}.faults.${fault}
            COMMAND /usr/bin/python3 ${CLI_DIR}/faults.py ${POREPH_EXE} ${RUNS}/faults_${fault} ${fault})
 endforeach()
+# Exact walls (docs/walls.md): plane Poiseuille at offsets to the lattice,
+# second order at every offset, and the square array at solid fraction 0.7
+# (throats 3.8 spacings wide) within 3 % at 64 per diameter (lattice walls:
+# +7.5 %).
+add_test(NAME ${POREPH_BACKEND}.walls.exact_offset
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${POREPH_EXE} --spacings 16,32
+                 --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.05 --min-order 1.8 --work ${RUNS}/walls_offset)
+add_test(NAME ${POREPH_BACKEND}.walls.exact_throat
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${POREPH_EXE} --fractions 0.7
+                 --per-diameter 64 --surfaces exact --max-error 3 --work ${RUNS}/walls_throat)
 # The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
 add_test(NAME ${POREPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${POREPH_EXE}

@@ -114,6 +114,9 @@ struct Particles : FlowField<D, MemSpace> {
   scalar_view rho_start;  // density at the start of the step
   Kokkos::View<std::uint8_t*, MemSpace> type;
   Kokkos::View<int*, MemSpace> id;  // index at creation; survives reordering
+  // Solid: the scene solid (grain or slab) whose true surface its fluid
+  // neighbours' no-slip extrapolates to; -1 for none (lattice walls, fluid).
+  Kokkos::View<int*, MemSpace> owner;
 
   Particles() = default;
   explicit Particles(int count) : FlowField<D, MemSpace>(count, ""), n(count) {
@@ -123,11 +126,12 @@ struct Particles : FlowField<D, MemSpace> {
     rho_start = scalar_view(alloc("rho_start"), n);
     type = decltype(type)(alloc("type"), n);
     id = decltype(id)(alloc("id"), n);
+    owner = decltype(owner)(alloc("owner"), n);
   }
 
   std::size_t memory_bytes() const {
     return FlowField<D, MemSpace>::memory_bytes() + bytes_of(x) + bytes_of(v_start) + bytes_of(rho_start) +
-           bytes_of(type) + bytes_of(id);
+           bytes_of(type) + bytes_of(id) + bytes_of(owner);
   }
 
   // Applies old -> new order new_field(i) = old_field(perm(i)) to every field.
@@ -139,6 +143,7 @@ struct Particles : FlowField<D, MemSpace> {
     permute_field(space, rho_start, perm);
     permute_field(space, type, perm);
     permute_field(space, id, perm);
+    permute_field(space, owner, perm);
   }
 };
 

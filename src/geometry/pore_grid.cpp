@@ -95,9 +95,14 @@ PoreGrid tag(const Scene& s, long& vanished) {
     return g;
   }
   g.point.assign(g.size(), GridPoint::Fluid);
+  // Exact walls: a point within a quarter spacing outside a surface is
+  // solid too, so that no fluid particle's extrapolation divides by a
+  // vanishing distance (Shape::extrapolation; its velocity there is then
+  // interpolated, exactly for a linear profile).
+  const double margin = s.exact_surface ? exact_surface_margin * s.dx : 0.0;
   for (const auto& sp : s.solids) {
     if (sp.kind == SolidSpec::Sphere) {
-      Ball ball{sp.centre, 0.5 * sp.diameter};
+      Ball ball{sp.centre, 0.5 * sp.diameter + margin};
       if (s.matched_grain_volume) ball.radius = volume_matched_radius(g, s.box, ball);
       bool inside = false;
       for_points_near(g, s.box, ball.centre, ball.radius, [&](long i, double r2) {
@@ -108,7 +113,7 @@ PoreGrid tag(const Scene& s, long& vanished) {
       const long stride = sp.axis == 0 ? 1 : sp.axis == 1 ? g.n[0] : long(g.n[0]) * g.n[1];
       for (long i = 0; i < g.size(); ++i) {
         const double x = ((i / stride) % g.n[sp.axis] + 0.5) * g.dx;
-        if (sp.lo < x && x < sp.hi) g.point[i] = GridPoint::Solid;
+        if (sp.lo - margin < x && x < sp.hi + margin) g.point[i] = GridPoint::Solid;
       }
     }
   }

@@ -21,6 +21,14 @@ struct Shape {
     if (kind == SolidSpec::Sphere) return compat::sqrt(norm2(box.separation(x, centre))) - radius;
     return compat::max(lo - x[axis], x[axis] - hi);
   }
+
+  // The distance from the surface (positive outside) of the point x_b - r,
+  // for a point x_b of this shape and r (in the box's minimum image) within
+  // the kernel support: a slab's face is the one on that point's side.
+  KOKKOS_INLINE_FUNCTION double distance_of(const Vec<D>& xb, const Vec<D>& r, const PeriodicBox<D>& box) const {
+    if (kind == SolidSpec::Sphere) return compat::sqrt(norm2(box.separation(xb, centre) - r)) - radius;
+    return r[axis] < 0 ? xb[axis] - r[axis] - hi : lo - xb[axis] + r[axis];
+  }
 };
 
 template <int D>

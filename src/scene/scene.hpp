@@ -64,6 +64,11 @@ struct Scene {
   // paper's), or the closest shells of points whose volume best matches the
   // grain's ("matched").
   bool matched_grain_volume = true;
+  // Dummy walls: the no-slip where the lattice's solid particles end
+  // ("lattice": the mirrored velocity) or at the analytic grains' and
+  // slabs' true surface ("exact": the fluid's profile fitted to vanish
+  // there and continued into the solid, DummyWallState).
+  bool exact_surface = false;
   ViscosityForm viscosity = ViscosityForm::Morris;
   double xi = 0.0;           // viscous constant (Cleary xi); 0 calibrates it on the lattice
   double eta2_ratio = 0.01;  // eta^2 / h^2

@@ -105,6 +105,11 @@ const std::vector<Key>& schema() {
       {"numerics.grain_volume", "string", "", "matched",
        "matched (grain particles: the shells of lattice points closest to the centre whose volume best matches "
        "the grain's) or inside (every lattice point inside the grain, the paper's)."},
+      {"numerics.wall_surface", "string", "", "lattice",
+       "Dummy walls, grains and slabs: lattice (the no-slip where the lattice's solid particles end, about half a "
+       "spacing beyond them) or exact (at the true surface: the fluid's velocity profile, fitted by a quadratic "
+       "that vanishes there, continued into the solid particles; lattice points within a quarter spacing outside a "
+       "surface are solid; needs grain_volume = inside; images keep lattice)."},
       {"numerics.viscosity", "string", "", "morris", "Viscous term: morris (Morris 1997) or cleary (paper eq 6)."},
       {"numerics.viscous_constant", "number", "", "lattice",
        "Cleary's xi (or Morris' factor); omitted: calibrated on the particle lattice."},
@@ -753,6 +758,16 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.viscosity = r.choice(
         n, "numerics.viscosity",
         std::map<std::string, ViscosityForm>{{"morris", ViscosityForm::Morris}, {"cleary", ViscosityForm::Cleary}});
+  if (auto n = get("numerics", "wall_surface"))
+    s.exact_surface =
+        r.choice(n, "numerics.wall_surface", std::map<std::string, bool>{{"lattice", false}, {"exact", true}});
+  if (s.exact_surface && s.wall != WallModel::Dummy)
+    r.error("numerics.wall_surface", "exact needs numerics.wall_model = \"dummy\"");
+  if (s.exact_surface && s.matched_grain_volume && get("numerics", "grain_volume"))
+    r.error("numerics.wall_surface",
+            "exact puts the no-slip at the true surface: needs numerics.grain_volume = "
+            "\"inside\" (every lattice point inside a grain solid)");
+  if (s.exact_surface) s.matched_grain_volume = false;
   if (auto n = get("numerics", "viscous_constant")) s.xi = positive(n, "numerics.viscous_constant");
   if (auto n = get("numerics", "eta2_over_h2")) s.eta2_ratio = positive(n, "numerics.eta2_over_h2");
   if (auto n = get("numerics", "repulsion_strength")) s.lj_strength = positive(n, "numerics.repulsion_strength");

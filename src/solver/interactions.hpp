@@ -3,6 +3,7 @@
 // Neighbors is a CellListView or a VerletListView.
 #include "core/box.hpp"
 #include "core/particles.hpp"
+#include "geometry/shapes.hpp"
 #include "neighbors/cell_list.hpp"
 #include "physics/fluid.hpp"
 #include "physics/smoothing_kernels.hpp"
@@ -21,6 +22,9 @@ struct SphModel {
   double mass;      // per particle [kg]
   double support2;  // (support radius)^2 [m^2]
   bool convection;  // fixed particles: add -(u.grad) u and -u.grad rho
+  // Exact walls: solid particles deeper than this [m] continue the fluid's
+  // profile linearly, shallower ones quadratically (DummyWallState).
+  double fit_depth;
 };
 
 // Which pairs the Verlet list keeps: every neighbour of a fluid particle, and
@@ -133,22 +137,40 @@ struct DensityMomentum {
 // W_wk, makes the linearised fluid-dummy coupling conserve energy. Q_w -> 0
 // in the continuum limit (no flux through a wall). drho(w) keeps Q_w / sum W.
 // For each of K fields.
+//
+// Exact walls (a solid particle with an owner shape, numerics.wall_surface =
+// "exact"): the velocity is instead the wall's true-surface profile
+// continued to the particle's depth d_w. The fluid neighbours' velocities
+// relative to the wall, at distances d_k from the owner's surface, are
+// fitted by weighted least squares (weights W_wk) with u(d) = a d + b d^2,
+// which vanishes at the surface; the particle gets v_wall + a (-d_w) + b d_w^2.
+// A plane Poiseuille profile is fitted exactly at any wall offset. The fit
+// is linear (b = 0) where the distances are too alike for the quadratic
+// term (the fit's Gram determinant below 1e-3 of its diagonal product) and
+// for particles deeper than one spacing: continued quadratically that far,
+// the profile made the steady solver stagnate on dilute arrays (residual
+// 1e-4 after 5e4 iterations at solid fraction 0.064, docs/walls.md).
 template <int D, class Kernel, class Mem, class Neighbors, int K = 1>
 struct DummyWallState {
   SphModel<D, Kernel> model;
   Neighbors nbrs;
   Particles<D, Mem> p;
   FieldSet<D, Mem, K> fields;
+  Kokkos::View<Shape<D>*, Mem> solids;  // the owners' shapes
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, const int cell) const {
     if (p.type(i) != Solid) return;
     const Vec<D> xi = load<D>(p.x, i);
     const Vec<D> v_wall = load<D>(p.v_start, i);
+    const int owner = p.owner(i);
     double sum_w = 0.0, sum_pw[K], flux[K];
     Vec<D> sum_rho_r_w[K], sum_v_w[K];
+    // The exact wall's fit: sums of w d^2, w d^3, w d^4 and of w u d, w u d^2.
+    double s2 = 0.0, s3 = 0.0, s4 = 0.0;
+    Vec<D> su1[K], su2[K];
     for (int k = 0; k < K; ++k) {
       sum_pw[k] = flux[k] = 0.0;
-      sum_rho_r_w[k] = sum_v_w[k] = Vec<D>::zero();
+      sum_rho_r_w[k] = sum_v_w[k] = su1[k] = su2[k] = Vec<D>::zero();
     }
     nbrs.for_each_neighbor_of(i, cell, [&](const int j) POREPH_INLINE_LAMBDA {
       if (p.type(j) != Fluid) return;
@@ -159,6 +181,9 @@ struct DummyWallState {
       const double w = model.kernel.value(rij);
       const double f = model.kernel.grad_factor(rij);
       sum_w += w;
+      const double d = owner >= 0 ? solids(owner).distance_of(xi, r, model.box) : 0.0;
+      const double wd = w * d, wd2 = wd * d;
+      s2 += wd2, s3 += wd2 * d, s4 += wd2 * d * d;
       for (int k = 0; k < K; ++k) {
         const FlowField<D, Mem>& u = fields.u[k];
         sum_pw[k] += u.p(j) * w;
@@ -166,8 +191,22 @@ struct DummyWallState {
         const Vec<D> vj = load<D>(u.v, j);
         sum_v_w[k] += w * vj;
         flux[k] -= model.mass * dot(vj - v_wall, r) * f;  // r = x_w - x_k
+        if (owner >= 0) su1[k] += wd * (vj - v_wall), su2[k] += wd2 * (vj - v_wall);
       }
     });
+    // The fit's coefficients of the velocity at depth d_w: v_wall - a d_w + b d_w^2.
+    double ca = 0.0, cb = 0.0, cl = 0.0;  // weights of su1 and su2 (quadratic), of su1 (linear)
+    if (owner >= 0 && s2 > 0.0) {
+      const double dw = -solids(owner).signed_distance(xi, model.box);
+      const double det = s2 * s4 - s3 * s3;
+      if (dw < model.fit_depth && det > 1e-3 * s2 * s4) {
+        // a = (s4 su1 - s3 su2) / det, b = (s2 su2 - s3 su1) / det
+        ca = (-dw * s4 - dw * dw * s3) / det;
+        cb = (dw * s3 + dw * dw * s2) / det;
+      } else {
+        cl = -dw / s2;
+      }
+    }
     for (int k = 0; k < K; ++k) {
       const FlowField<D, Mem>& u = fields.u[k];
       if (sum_w > 0.0) {
@@ -175,7 +214,10 @@ struct DummyWallState {
         // Tension beyond -p0/2 would map to a near-zero density: clamp it.
         const double pw = compat::max((sum_pw[k] + dot(fields.g[k], sum_rho_r_w[k])) / sum_w, -0.5 * model.eos.p0);
         u.set_state(i, model.eos.density(pw), pw);
-        store<D>(u.v, i, 2.0 * v_wall - (1.0 / sum_w) * sum_v_w[k]);
+        if (owner >= 0)
+          store<D>(u.v, i, v_wall + (ca + cl) * su1[k] + cb * su2[k]);
+        else
+          store<D>(u.v, i, 2.0 * v_wall - (1.0 / sum_w) * sum_v_w[k]);
       } else {
         u.drho(i) = 0.0;
         u.set_state(i, model.eos.rho0, 0.0);

@@ -157,7 +157,9 @@ class Solver {
   particles_type p_;
   std::unique_ptr<CellList<D, ExecSpace>> cells_;
   VerletList<D, ExecSpace> verlet_;
+  // The scene's analytic solids when the guard or exact walls need them.
   Kokkos::View<Shape<D>*, memory_space> shapes_;
+  bool guarded_ = false;  // moving particles among analytic solids
   Kokkos::View<StepState, memory_space> state_;
   Kokkos::View<StepState, Kokkos::HostSpace> host_state_;
   Kokkos::View<StepStats, memory_space> stats_;

@@ -54,7 +54,8 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
              scene.wall,
              0.0,
              0.0,
-             scene.fixed_particles && scene.convection} {
+             scene.fixed_particles && scene.convection,
+             scene.dx} {
   const double h = model_.kernel.h;
   const double eta2 = scene.eta2_ratio * h * h;
   // Viscous constant: xi for the Cleary form, a unit factor for Morris. By
@@ -81,6 +82,13 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
   auto pr = Kokkos::create_mirror_view(p_.p);
   auto type = Kokkos::create_mirror_view(p_.type);
   auto id = Kokkos::create_mirror_view(p_.id);
+  auto owner = Kokkos::create_mirror_view(p_.owner);
+  // The scene's analytic solids: the guard against fluid inside them
+  // (moving particles) and the true surfaces of exact walls.
+  std::vector<Shape<D>> solids;
+  if (!scene.image)
+    for (const auto& sp : scene.solids) solids.push_back(make_shape<D>(sp));
+  const bool exact = scene.exact_surface && scene.wall == WallModel::Dummy && !solids.empty();
   const bool taylor_green = scene.initial == "taylor_green";
   const double U = scene.initial_amplitude, k0 = 2.0 * compat::pi / scene.box[0], k1 = 2.0 * compat::pi / scene.box[1];
   for (int i = 0; i < n; ++i) {
@@ -101,6 +109,13 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
     pr(i) = lat.type[i] == Fluid ? pi : 0.0;
     type(i) = lat.type[i];
     id(i) = i;
+    // The solid a solid particle lies deepest in.
+    owner(i) = -1;
+    double deepest = 0.0;
+    for (std::size_t k = 0; exact && lat.type[i] != Fluid && k < solids.size(); ++k) {
+      const double sd = solids[k].signed_distance(lat.x[i], model_.box);
+      if (owner(i) < 0 || sd < deepest) owner(i) = static_cast<int>(k), deepest = sd;
+    }
   }
   Kokkos::deep_copy(p_.x, x);
   Kokkos::deep_copy(p_.v, v);
@@ -110,14 +125,15 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
   Kokkos::deep_copy(p_.p, pr);
   Kokkos::deep_copy(p_.type, type);
   Kokkos::deep_copy(p_.id, id);
+  Kokkos::deep_copy(p_.owner, owner);
   Kokkos::parallel_for("poresph::derive_state", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
                        DeriveState<D, memory_space>{p_});
 
-  // The guard against fluid inside solids: moving particles among shapes.
-  const std::size_t guarded = scene.fixed_particles || scene.image ? 0 : scene.solids.size();
-  shapes_ = Kokkos::View<Shape<D>*, memory_space>("poresph::shapes", guarded);
+  guarded_ = !scene.fixed_particles && !solids.empty();
+  const std::size_t held = guarded_ || exact ? solids.size() : 0;
+  shapes_ = Kokkos::View<Shape<D>*, memory_space>("poresph::shapes", held);
   auto shapes = Kokkos::create_mirror_view(shapes_);
-  for (std::size_t s = 0; s < guarded; ++s) shapes(s) = make_shape<D>(scene.solids[s]);
+  for (std::size_t s = 0; s < held; ++s) shapes(s) = solids[s];
   Kokkos::deep_copy(shapes_, shapes);
 
   state_ = Kokkos::View<StepState, memory_space>("poresph::step_state");
@@ -166,7 +182,7 @@ void Solver<D, Kernel, ExecSpace>::evaluate_wall_state(const Neighbors& nbrs, co
   if (nsolid_ == 0 || model_.wall != WallModel::Dummy) return;
   using Body = DummyWallState<D, Kernel, memory_space, Neighbors, K>;
   for_each_particle(space_, "poresph::dummy_wall_state", *cells_, scene_.traversal,
-                    Gated<memory_space, Body>{gate, Body{model_, nbrs, p_, fields}});
+                    Gated<memory_space, Body>{gate, Body{model_, nbrs, p_, fields, shapes_}});
   ++wall_launches_;
 }
 
@@ -243,7 +259,7 @@ void Solver<D, Kernel, ExecSpace>::enqueue_step(double t_stop) {
                           StepStatsMax<memory_space>{stats_});
   ++enqueued_;
   // A fluid particle deeper than half a spacing has crossed the first solid layer.
-  if (shapes_.extent(0) > 0 && scene_.guard_interval > 0 && enqueued_ % scene_.guard_interval == 0)
+  if (guarded_ && scene_.guard_interval > 0 && enqueued_ % scene_.guard_interval == 0)
     Kokkos::parallel_reduce("poresph::penetration_guard", compat::light_weight(Range(space_, 0, p_.n)),
                             PenetrationCount<D, memory_space>{p_, shapes_, model_.box, -0.5 * scene_.dx, gate},
                             Kokkos::Sum<int, memory_space>(inside_));
@@ -317,6 +333,7 @@ void Solver<D, Kernel, ExecSpace>::save(Archive& a) const {
   put_view(a, "solver.rho_start", p_.rho_start);
   put_view(a, "solver.type", p_.type);
   put_view(a, "solver.id", p_.id);
+  put_view(a, "solver.owner", p_.owner);
   const StepState& s = host_state_();
   a.reals["solver.step_state"] = {s.time, s.dt, s.v2, s.a2, s.density_deviation, s.drift};
   a.integers["solver.step_state"] = {s.steps, s.limiter, s.status};
@@ -352,6 +369,7 @@ void Solver<D, Kernel, ExecSpace>::restore(const Archive& a) {
   get_view(a, "solver.rho_start", p_.rho_start);
   get_view(a, "solver.type", p_.type);
   get_view(a, "solver.id", p_.id);
+  get_view(a, "solver.owner", p_.owner);
   rebuild_neighbors();
   const auto& r = a.real_array("solver.step_state");
   const auto& n = a.integer_array("solver.step_state");

@@ -324,6 +324,8 @@ class SteadySolver {
     for (std::size_t j = f.history.size() - std::min(window, f.history.size()); j < f.history.size(); ++j)
       it.error_estimate = std::max(it.error_estimate, f.history[j].estimate);
     if (f.history.size() < 2 * window) it.error_estimate = inf();
+    // Solved to round-off: nothing is left to change U_s.
+    if (it.relative_residual < 1e-12) it.error_estimate = 0.0;
     it.evaluations = f.evaluations;
   }
 

@@ -30,7 +30,8 @@ set(POREPH_EXE $<TARGET_FILE:poresph>)
 set(CLI_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set(RUNS ${CMAKE_CURRENT_BINARY_DIR}/runs)
 add_test(NAME ${POREPH_BACKEND}.cli.smoke
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke --overwrite --quiet)
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke --overwrite --quiet
+                 --set output.plane_velocities=true)
 set_tests_properties(${POREPH_BACKEND}.cli.smoke PROPERTIES FIXTURES_SETUP smoke_run
                      PASS_REGULAR_EXPRESSION "completed.*")
 add_test(NAME ${POREPH_BACKEND}.cli.readback COMMAND /usr/bin/python3 ${CLI_DIR}/check_output.py ${RUNS}/smoke)

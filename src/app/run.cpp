@@ -564,8 +564,14 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
     if (sp.kind == SolidSpec::Sphere && !grain) grain = &sp;
   const bool planes = s.plane_velocities && grain && g > 0;
   const double downstream = s.body_force[axis] < 0 ? -1.0 : 1.0;
-  const double plane_centre = planes ? grain->centre[axis] : 0.0;
-  const double plane_below = planes ? plane_centre + downstream * (0.5 * grain->diameter + s.dx) : 0.0;
+  // Each slab is one lattice row (i + 1/2) dx, the one nearest the plane
+  // (downstream on a tie): a slab centred between rows catches none.
+  auto row = [&](double x) {
+    const double k = x / s.dx - 0.5;
+    return ((downstream > 0 ? std::floor(k + 0.5 + 1e-9) : std::ceil(k - 0.5 - 1e-9)) + 0.5) * s.dx;
+  };
+  const double plane_centre = planes ? row(grain->centre[axis]) : 0.0;
+  const double plane_below = planes ? row(grain->centre[axis] + downstream * (0.5 * grain->diameter + s.dx)) : 0.0;
 
   std::vector<std::string> columns = {"time_s", "dt_s", "kinetic_energy_J", "max_density_deviation"};
   const char* axes = "xyz";

@@ -163,8 +163,8 @@ const std::vector<Key>& schema() {
        "Interval of the time-series rows."},
       {"output.snapshot_interval", "number", "s", "0 (none)", "Interval of HDF5 particle snapshots."},
       {"output.plane_velocities", "boolean", "", "false",
-       "Sample the paper's plane averages (slabs one spacing thick through the first grain's centre and one spacing "
-       "below it) into the time series."},
+       "Sample the paper's plane averages (the fluid of the lattice row nearest the first grain's centre and of the "
+       "row nearest one spacing below it) into the time series."},
   };
   return keys;
 }

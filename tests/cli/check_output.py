@@ -48,5 +48,26 @@ assert abs(float(rows[-1]["kinetic_energy_J"]) / ke - 1) < 1e-8
 outputs = len(rows) + len(grids)
 bound = outputs + 2 * result["neighbour_rebuilds"] + 2
 assert result["state_readbacks"] <= bound < result["steps"], (result["state_readbacks"], bound, result["steps"])
+# The paper's plane averages: one lattice row each, not empty, and the
+# final row's value is the mean of that row's fluid in the final snapshot.
+planes = [c for c in rows[0] if c.startswith("plane_")]
+if planes:
+    dx = result["scene"]["spacing_m"]
+    force = result["scene"]["body_force_m_per_s2"]
+    axis = int(np.argmax(np.abs(force)))
+    down = 1.0 if force[axis] > 0 else -1.0
+    grain = next(s for s in result["scene"]["solids"] if s.get("grain"))
+    centre, diameter = grain["centre_m"][axis], grain["diameter_m"]
+    for column, position in zip(planes, [centre, centre + down * (0.5 * diameter + dx)]):
+        # The lattice row nearest the plane, downstream on a tie.
+        k = position / dx - 0.5
+        row_centre = ((np.floor(k + 0.5 + 1e-9) if down > 0 else np.ceil(k - 0.5 - 1e-9)) + 0.5) * dx
+        d = x[:, axis] - row_centre
+        d -= size[axis] * np.floor(d / size[axis] + 0.5)
+        slab = fluid & (np.abs(d) < 0.5 * dx)
+        value = float(rows[-1][column])
+        assert slab.sum() > 0 and value != 0.0, f"{column}: {slab.sum()} particles, value {value}"
+        assert abs(v[slab, axis].mean() - value) <= 1e-8 * abs(value), (column, v[slab, axis].mean(), value)
+print(f"plane averages {', '.join(f'{c} {float(rows[-1][c]):.4g}' for c in planes) or 'not sampled'}")
 print(f"read back {len(grids)} snapshots of {n} particles: kinetic energy {ke:.6g} J, mean u_y {mean_u:.4g} m/s; "
       f"{result['state_readbacks']} step-state read-backs in {result['steps']} steps")

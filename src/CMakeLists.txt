@@ -7,6 +7,7 @@ add_library(poresph_lib
   geometry/image.cpp
   geometry/pore_grid.cpp
   io/checkpoint.cpp
+  io/hdf5_image.cpp
   io/output.cpp
   scene/scene_file.cpp
   solver/solver.cpp
@@ -28,7 +29,7 @@ target_compile_options(poresph PRIVATE -Wall -Wextra)
 # Host-only sources (no Kokkos): with Kokkos' nvcc_wrapper they are compiled
 # by the host compiler alone, which toml++ needs.
 if(_backend STREQUAL "CUDA")
-  set_source_files_properties(scene/scene_file.cpp io/output.cpp analysis/references.cpp analysis/steady_state.cpp
+  set_source_files_properties(scene/scene_file.cpp io/output.cpp io/hdf5_image.cpp analysis/references.cpp analysis/steady_state.cpp
                               geometry/grains.cpp geometry/image.cpp geometry/pore_grid.cpp app/workflows.cpp
                               PROPERTIES COMPILE_OPTIONS --host-only)
 endif()

@@ -36,6 +36,39 @@ set_tests_properties(${POREPH_BACKEND}.cli.smoke PROPERTIES FIXTURES_SETUP smoke
                      PASS_REGULAR_EXPRESSION "completed.*")
 add_test(NAME ${POREPH_BACKEND}.cli.readback COMMAND /usr/bin/python3 ${CLI_DIR}/check_output.py ${RUNS}/smoke)
 set_tests_properties(${POREPH_BACKEND}.cli.readback PROPERTIES FIXTURES_REQUIRED smoke_run)
+# The same with fixed particles, where the grid fields are the particles' own.
+add_test(NAME ${POREPH_BACKEND}.cli.smoke_fixed
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke_fixed --overwrite --quiet
+                 --set numerics.particles=fixed)
+set_tests_properties(${POREPH_BACKEND}.cli.smoke_fixed PROPERTIES FIXTURES_SETUP smoke_fixed_run)
+add_test(NAME ${POREPH_BACKEND}.cli.readback_fixed COMMAND /usr/bin/python3 ${CLI_DIR}/check_output.py ${RUNS}/smoke_fixed)
+set_tests_properties(${POREPH_BACKEND}.cli.readback_fixed PROPERTIES FIXTURES_REQUIRED smoke_fixed_run)
+# ParaView's pvpython (Debian python3-paraview, headless) opens the XDMF
+# output with its default reader: cells, arrays against h5py, Threshold on
+# the fluid, the grid fields as an image, a slice through them.
+find_program(PVPYTHON pvpython)
+if(PVPYTHON)
+  set(PARAVIEW_CHECK ${PVPYTHON} ${CLI_DIR}/paraview_check.py)
+else()
+  set(PARAVIEW_CHECK sh -c "echo 'pvpython not found: install python3-paraview (cmake/install-deps.sh)'; exit 1" --)
+endif()
+add_test(NAME ${POREPH_BACKEND}.cli.paraview COMMAND ${PARAVIEW_CHECK} ${RUNS}/smoke)
+set_tests_properties(${POREPH_BACKEND}.cli.paraview PROPERTIES FIXTURES_REQUIRED smoke_run)
+add_test(NAME ${POREPH_BACKEND}.cli.paraview_fixed COMMAND ${PARAVIEW_CHECK} ${RUNS}/smoke_fixed)
+set_tests_properties(${POREPH_BACKEND}.cli.paraview_fixed PROPERTIES FIXTURES_REQUIRED smoke_fixed_run)
+add_test(NAME ${POREPH_BACKEND}.cli.snapshot_3d
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/sphere-3d-c0.393.toml -o ${RUNS}/snapshot_3d --overwrite
+                 --quiet --set resolution.per_diameter=10 --set output.snapshot_interval=1)
+set_tests_properties(${POREPH_BACKEND}.cli.snapshot_3d PROPERTIES FIXTURES_SETUP snapshot_3d_run)
+add_test(NAME ${POREPH_BACKEND}.cli.paraview_3d COMMAND ${PARAVIEW_CHECK} ${RUNS}/snapshot_3d)
+set_tests_properties(${POREPH_BACKEND}.cli.paraview_3d PROPERTIES FIXTURES_REQUIRED snapshot_3d_run)
+# A batch job (stderr not a terminal) gets plain progress lines, and each
+# step's dt names the limit that bound it (not the clip to a sample time).
+add_test(NAME ${POREPH_BACKEND}.cli.batch_progress
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/batch_progress --overwrite
+                 --progress-interval 0.01)
+set_tests_properties(${POREPH_BACKEND}.cli.batch_progress PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\nporesph: +[0-9.]+% step [0-9]+ t=[^\n]* \\((acoustic|viscous|force)\\) U_s=[^\n]*\nporesph: +[0-9.]+% step")
 add_test(NAME ${POREPH_BACKEND}.cli.no_overwrite
          COMMAND ${CLI_DIR}/expect.sh 2 "not empty.*--overwrite" ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke)
 set_tests_properties(${POREPH_BACKEND}.cli.no_overwrite PROPERTIES FIXTURES_REQUIRED smoke_run)

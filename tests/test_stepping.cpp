@@ -37,10 +37,15 @@ TEST(Stepping, BatchMatchesSingleStepsBitwise) {
 TEST(Stepping, AdvanceLandsOnStopTime) {
   Solver2 solver(fixed_grain_2d());
   solver.step();
-  const double t_stop = 250.5 * solver.last_step().dt;
+  const double limited_dt = solver.last_step().dt;
+  const DtLimiter limiter = solver.last_step().limiter;
+  const double t_stop = 250.5 * limited_dt;
   solver.advance(t_stop);
   EXPECT_NEAR(solver.time(), t_stop, 1e-12 * t_stop);
-  EXPECT_EQ(solver.last_step().limiter, DtLimiter::EndTime);
+  // The last step is clipped to land on t_stop; it reports the limit that
+  // bound the steps before it, not the clip.
+  EXPECT_LT(solver.last_step().dt, limited_dt);
+  EXPECT_EQ(solver.last_step().limiter, limiter);
   std::printf("[stepping] %ld steps to t = %.6g s in %ld read-backs\n", solver.steps(), t_stop, solver.syncs());
   // The constructor's state, the first step, then one batch and at most a
   // second for a step lost to a shrinking dt.

@@ -106,6 +106,9 @@ int main(int argc, char* argv[]) {
   run->add_option("--set", overrides, "Override a scene key, e.g. --set run.end_time=0.1 (repeatable)");
   run->add_flag("--overwrite", opt.overwrite, "Replace the files of an existing output directory");
   run->add_flag("-q,--quiet", opt.quiet, "No progress line");
+  run->add_option("--progress-interval", opt.progress_interval,
+                  "Seconds between progress lines when stderr is not a terminal (default 30)")
+      ->check(CLI::PositiveNumber);
   run->add_option("--restart", opt.restart,
                   "Continue the run whose output directory this is from its newest checkpoint (writing on in it)");
 

@@ -1,7 +1,5 @@
 #include "app/run.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,12 +12,15 @@
 #include <sstream>
 
 #include "analysis/flow_stats.hpp"
+#include "analysis/grid_sampling.hpp"
 #include "analysis/references.hpp"
 #include "analysis/steady_state.hpp"
 #include "core/config.hpp"
+#include "core/format.hpp"
 #include "geometry/pore_grid.hpp"
 #include "io/checkpoint.hpp"
 #include "io/output.hpp"
+#include "io/progress.hpp"
 #include "scene/scene_file.hpp"
 #include "solver/solver.hpp"
 #include "solver/steady_solver.hpp"
@@ -49,12 +50,16 @@ void interrupted(RunResult& result, std::string& diagnosis, bool checkpointed, c
                     : "");
 }
 
+// The solver's state as a snapshot; with output.grid_fields, on the
+// geometry's grid too.
 template <class SolverT>
-SnapshotData snapshot(const SolverT& solver) {
+SnapshotData snapshot(const SolverT& solver, const PoreGrid& grid) {
   constexpr int D = SolverT::dimension;
+  const Scene& scene = solver.scene();
   const auto& p = solver.particles();
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.v);
+  auto v_wall = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.v_start);
   auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.rho);
   auto pr = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.p);
   auto type = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.type);
@@ -66,12 +71,22 @@ SnapshotData snapshot(const SolverT& solver) {
   s.position.assign(3 * p.n, 0.0);
   s.velocity.assign(3 * p.n, 0.0);
   for (int i = 0; i < p.n; ++i) {
-    for (int d = 0; d < D; ++d) s.position[3 * i + d] = x(i, d), s.velocity[3 * i + d] = v(i, d);
+    // A solid's own velocity, not the dummy velocity its fluid neighbours see.
+    const auto& u = type(i) == Fluid ? v : v_wall;
+    for (int d = 0; d < D; ++d) s.position[3 * i + d] = x(i, d), s.velocity[3 * i + d] = u(i, d);
     s.density.push_back(rho(i));
     s.pressure.push_back(pr(i));
     s.type.push_back(type(i));
     s.id.push_back(id(i));
   }
+  s.dimension = D;
+  s.spacing = scene.dx;
+  s.smoothing_length = solver.model().kernel.h;
+  s.support = solver.support();
+  s.particle_mass = solver.model().mass;
+  s.kernel = to_string(scene.kernel);
+  s.has_grid = scene.grid_fields;
+  if (s.has_grid) s.grid = sample_grid_fields<D>(solver, grid, scene);
   return s;
 }
 
@@ -548,7 +563,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   OutputDir out(opt.output, opt.overwrite, restart != nullptr);
   Solver<D, Kernel> solver(s, geometry);
   const double cell_volume = solver.box().volume();
-  const bool progress = !opt.quiet && isatty(STDERR_FILENO);
+  Progress progress(opt.quiet, opt.progress_interval);
 
   // The forcing axis (largest body-force component) and the paper's two
   // planes: through the first grain's centre and one spacing below it.
@@ -649,7 +664,6 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
     if (s.steady_method == "plain") return steady.plain_converged();
     return ++samples % 5 == 0 && steady.refit().valid && steady.fit_converged();
   };
-  auto last_progress = Clock::now();
   RunResult result;
   result.status = "completed";
   std::string diagnosis;
@@ -666,7 +680,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
         }
       }
       if (solver.time() >= next_snapshot * (1 - 1e-12)) {
-        snapshots.write(snapshot(solver));
+        snapshots.write(snapshot(solver, geometry.grid));
         next_snapshot += s.snapshot_interval;
       }
       const bool want_checkpoint = checkpoints && (stop_signal || checkpoint_clock.due(solver.time()));
@@ -680,21 +694,20 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
       }
       solver.advance(std::min({next_sample, next_snapshot, s.t_end}),
                      s.max_steps > 0 ? s.max_steps - solver.steps() : 0, want_checkpoint && moving);
-      if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
-        last_progress = Clock::now();
-        const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
+      if (progress.due()) {
+        const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
         const double frac = solver.time() / s.t_end;
-        std::fprintf(stderr,
-                     "\r%5.1f%% step %ld t=%.4g s dt=%.2e s (%s) U_s=%.3e m/s KE=%.3e J drho=%.1e %.2e p-steps/s "
-                     "ETA %.0f s  ",
-                     100 * frac, solver.steps(), solver.time(), solver.last_step().dt,
-                     to_string(solver.last_step().limiter), g > 0 ? along(stats.superficial) : 0.0,
-                     stats.kinetic_energy, solver.last_step().density_deviation,
-                     double(solver.particles().n) * solver.steps() / wall, wall * (1 - frac) / std::max(frac, 1e-9));
+        progress.print(
+            format("%5.1f%% step %ld t=%.4g s dt=%.2e s (%s) U_s=%.3e m/s KE=%.3e J%s drho=%.1e "
+                   "%.2e p-steps/s ETA %.0f s",
+                   100 * frac, solver.steps(), solver.time(), solver.last_step().dt,
+                   to_string(solver.last_step().limiter), g > 0 ? along(stats.superficial) : 0.0, stats.kinetic_energy,
+                   D == 2 ? "/m" : "", solver.last_step().density_deviation,
+                   double(solver.particles().n) * solver.steps() / wall, wall * (1 - frac) / std::max(frac, 1e-9)));
       }
     }
     if (result.status != "steady") sample();
-    if (s.snapshot_interval > 0) snapshots.write(snapshot(solver));
+    if (s.snapshot_interval > 0) snapshots.write(snapshot(solver, geometry.grid));
     if (stopped) interrupted(result, diagnosis, checkpoints != nullptr, opt);
   } catch (const InstabilityError& e) {
     result.status = "unstable";
@@ -702,9 +715,9 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
     result.exit_code = 3;
     // "final" is the failing state, not the last sample before it.
     stats = measure_flow<D>(solver.space(), solver.particles(), solver.model().mass, cell_volume);
-    snapshots.write(snapshot(solver));  // the failing state, for ParaView
+    snapshots.write(snapshot(solver, geometry.grid));  // the failing state, for ParaView
   }
-  if (progress) std::fprintf(stderr, "\n");
+  progress.finish();
   series.close();
   Outcome o;
   o.result = result;
@@ -741,7 +754,7 @@ struct SteadyLoop {
 // runs after each (checkpoints).
 template <int D, class Kernel, class After>
 std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Scene& s,
-                                       const std::vector<std::unique_ptr<CsvWriter>>& series, bool progress,
+                                       const std::vector<std::unique_ptr<CsvWriter>>& series, Progress& progress,
                                        Clock::time_point wall_start, SteadyLoop& loop, After&& after_iteration) {
   const int n = steady.fields();
   std::vector<SteadyReport> r(n);
@@ -749,7 +762,6 @@ std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Sc
   history.resize(n);
   // Without run.steady_tolerance (0: off for the marching), 0.1 %.
   const double tolerance = s.steady_tolerance > 0 ? s.steady_tolerance : 1e-3;
-  auto last_progress = Clock::now();
   int open = 0;
   for (int f = 0; f < n; ++f) open += steady.active(f);
   while (loop.iteration < s.max_iterations && open > 0 && !stop_signal) {
@@ -769,16 +781,16 @@ std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Sc
       if (!it.finite || r[f].converged) steady.retire(f), --open;
     }
     if (open > 0) after_iteration();
-    if (progress && open > 0 && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
-      last_progress = Clock::now();
-      const double wall = std::chrono::duration<double>(last_progress - wall_start).count();
+    if (open > 0 && progress.due()) {
+      const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
       int f = 0;
       while (!steady.active(f)) ++f;
       const SteadyIteration& it = its[f];
-      std::fprintf(stderr,
-                   "\r%siteration %ld (%ld force evaluations) residual %.3e U_s=%.6e m/s error %.1e m/s %.0f s  ",
-                   n > 1 ? ("forcing " + std::to_string(f + 1) + "/" + std::to_string(n) + " ").c_str() : "",
-                   it.iteration, it.evaluations, it.relative_residual, it.superficial, it.error_estimate, wall);
+      progress.print(format(
+          "%siteration %ld (%ld force evaluations) residual %.3e (tolerance %.1e) U_s=%.6e m/s "
+          "error %.1e m/s %.0f s",
+          n > 1 ? ("forcing " + std::to_string(f + 1) + "/" + std::to_string(n) + " ").c_str() : "", it.iteration,
+          it.evaluations, it.relative_residual, s.residual_tolerance, it.superficial, it.error_estimate, wall));
     }
   }
   for (int f = 0; f < n; ++f) {
@@ -867,10 +879,10 @@ std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>&
       checkpoints->write(a);
       checkpoint_clock.written(0.0);
     };
-    const bool progress = !opt.quiet && isatty(STDERR_FILENO);
+    Progress progress(opt.quiet, opt.progress_interval);
     const std::vector<SteadyReport> reports =
         solve_steady(steady, base, series, progress, group_start, loop, after_iteration);
-    if (progress) std::fprintf(stderr, "\n");
+    progress.finish();
     for (std::size_t j = 0; j < count; ++j) {
       const Scene& s = scenes[j];
       steady.finish(static_cast<int>(j));
@@ -893,7 +905,7 @@ std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>&
       }
       if (s.snapshot_interval > 0) {
         SnapshotSeries snapshots(*outs[j]);
-        snapshots.write(snapshot(solver));
+        snapshots.write(snapshot(solver, geometry.grid));
       }
       o.wall_start = group_start;
       o.loop_start = loop_start;

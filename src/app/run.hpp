@@ -12,6 +12,8 @@ struct RunOptions {
   std::string output;  // directory
   bool overwrite = false;
   bool quiet = false;
+  // Seconds between plain progress lines when stderr is not a terminal (0: none).
+  double progress_interval = 30.0;
   bool summary = true;  // print the run's summary on stdout
   // poresph run: write checkpoints (run.checkpoint_interval,
   // run.checkpoint_wall_interval, and at SIGINT / SIGTERM).

@@ -14,6 +14,15 @@ inline std::string format_number(double x) {
   return text;
 }
 
+// printf into a std::string.
+template <class... Args>
+std::string format(const char* pattern, Args... args) {
+  const int n = std::snprintf(nullptr, 0, pattern, args...);
+  std::string text(n > 0 ? n : 0, '\0');
+  std::snprintf(text.data(), text.size() + 1, pattern, args...);
+  return text;
+}
+
 // The Levenshtein distance between a and b.
 inline std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);

@@ -1,11 +1,11 @@
 #include "io/checkpoint.hpp"
 
-#include <hdf5.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
+
+#include "io/hdf5_image.hpp"
 
 namespace poresph {
 
@@ -31,14 +31,6 @@ std::string checkpoint_name(int number) {
   char name[32];
   std::snprintf(name, sizeof name, "checkpoint_%06d.h5", number);
   return name;
-}
-
-bool write_array(hid_t group, const std::string& name, hid_t type, const void* data, std::size_t n) {
-  const hsize_t dims[1] = {static_cast<hsize_t>(n)};
-  const hid_t space = H5Screate_simple(1, dims, nullptr);
-  const hid_t set = H5Dcreate2(group, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const bool ok = space >= 0 && set >= 0 && (n == 0 || H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0);
-  return (set < 0 || H5Dclose(set) >= 0) && (space < 0 || H5Sclose(space) >= 0) && ok;
 }
 
 template <class T>
@@ -101,35 +93,17 @@ CheckpointSeries::CheckpointSeries(const OutputDir& dir) : dir_(dir) {
 
 void CheckpointSeries::write(const Archive& a) {
   const std::string name = checkpoint_name(next_);
-  // Built in memory and written by write_atomic, as the snapshots are.
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_core(fapl, 1 << 20, 0);
-  const hid_t file = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  if (file < 0) throw WriteError(dir_.file(name) + ": HDF5 cannot create the checkpoint in memory");
-  bool ok = true;
-  auto group = [&](const char* g, auto&& each) {
-    const hid_t id = H5Gcreate2(file, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    ok = id >= 0 && ok;
-    if (id >= 0) each(id), ok = H5Gclose(id) >= 0 && ok;
+  Hdf5Image image(dir_.file(name));
+  auto array = [&](hid_t group, const std::string& key, hid_t type, const void* data, std::size_t n) {
+    image.dataset(group, key, type, data, {static_cast<hsize_t>(n)});
   };
-  group("real", [&](hid_t g) {
-    for (const auto& [k, v] : a.reals) ok = write_array(g, k, H5T_NATIVE_DOUBLE, v.data(), v.size()) && ok;
-  });
-  group("integer", [&](hid_t g) {
-    for (const auto& [k, v] : a.integers) ok = write_array(g, k, H5T_NATIVE_LLONG, v.data(), v.size()) && ok;
-  });
-  group("text", [&](hid_t g) {
-    for (const auto& [k, v] : a.texts) ok = write_array(g, k, H5T_NATIVE_CHAR, v.data(), v.size()) && ok;
-  });
-  ok = H5Fflush(file, H5F_SCOPE_LOCAL) >= 0 && ok;
-  const ssize_t size = ok ? H5Fget_file_image(file, nullptr, 0) : -1;
-  std::string image(size > 0 ? size : 0, '\0');
-  ok = size > 0 && H5Fget_file_image(file, image.data(), image.size()) == size && ok;
-  ok = H5Fclose(file) >= 0 && ok;
-  if (!ok) throw WriteError(dir_.file(name) + ": HDF5 failed to build the checkpoint");
-  dir_.write_atomic(name, image);
+  const hid_t real = image.group(image.root(), "real");
+  for (const auto& [k, v] : a.reals) array(real, k, H5T_NATIVE_DOUBLE, v.data(), v.size());
+  const hid_t integer = image.group(image.root(), "integer");
+  for (const auto& [k, v] : a.integers) array(integer, k, H5T_NATIVE_LLONG, v.data(), v.size());
+  const hid_t text = image.group(image.root(), "text");
+  for (const auto& [k, v] : a.texts) array(text, k, H5T_NATIVE_CHAR, v.data(), v.size());
+  dir_.write_atomic(name, image.bytes());
   ++next_;
   for (int old : checkpoint_numbers(dir_.path()))
     if (old < next_ - 2) std::remove(dir_.file(checkpoint_name(old)).c_str());

@@ -1,15 +1,18 @@
 #include "io/output.hpp"
 
 #include <fcntl.h>
-#include <hdf5.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+
+#include "core/format.hpp"
+#include "io/hdf5_image.hpp"
 
 namespace poresph {
 
@@ -130,110 +133,187 @@ void CsvWriter::close() {
 
 namespace {
 
-// False when any HDF5 call failed.
-bool write_dataset(hid_t file, const char* name, hid_t type, const void* data, int n, int cols) {
-  hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};
-  const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
-  const hid_t set = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const bool ok = space >= 0 && set >= 0 && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
-  return (set < 0 || H5Dclose(set) >= 0) && (space < 0 || H5Sclose(space) >= 0) && ok;
-}
-
 std::string snapshot_name(int index) {
   char name[64];
   std::snprintf(name, sizeof name, "snapshot_%06d.h5", index);
   return name;
 }
 
-bool write_attribute(hid_t file, const char* name, hid_t type, const void* value) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  const bool ok = space >= 0 && attr >= 0 && H5Awrite(attr, type, value) >= 0;
-  return (attr < 0 || H5Aclose(attr) >= 0) && (space < 0 || H5Sclose(space) >= 0) && ok;
+// XDMF DataItem of an HDF5 dataset.
+std::string hdf_item(const std::string& file, const std::string& path, const std::string& dims, bool real) {
+  return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + (real ? "Float" : "Int") + "\" Precision=\"" +
+         (real ? "8" : "4") + "\" Format=\"HDF\">" + file + ":/" + path + "</DataItem>";
+}
+
+// A constant of the run as an XDMF attribute over the whole grid (ParaView's
+// field data), so ParaView shows it next to the arrays.
+std::string grid_constant(const char* name, double value) {
+  std::ostringstream s;
+  s.precision(17);  // round trip
+  s << "    <Attribute Name=\"" << name << "\" Center=\"Grid\"><DataItem Dimensions=\"1\" NumberType=\"Float\" "
+    << "Precision=\"8\" Format=\"XML\">" << value << "</DataItem></Attribute>\n";
+  return s.str();
 }
 
 }  // namespace
 
 void SnapshotSeries::write(const SnapshotData& d) {
   const std::string name = snapshot_name(count());
-  // The file is built in memory (HDF5's core driver, no backing store) and
-  // written by write_atomic: HDF5 never meets a failing disk (after a failed
-  // close it crashed at exit), and a write error is one checked line.
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // no HDF5 error stack on stderr
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_core(fapl, 1 << 20, 0);
-  const hid_t file = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  if (file < 0) throw WriteError(dir_.file(name) + ": HDF5 cannot create the snapshot in memory");
-  bool ok = write_dataset(file, "position", H5T_NATIVE_DOUBLE, d.position.data(), d.n, 3);
-  ok = write_dataset(file, "velocity", H5T_NATIVE_DOUBLE, d.velocity.data(), d.n, 3) && ok;
-  ok = write_dataset(file, "density", H5T_NATIVE_DOUBLE, d.density.data(), d.n, 1) && ok;
-  ok = write_dataset(file, "pressure", H5T_NATIVE_DOUBLE, d.pressure.data(), d.n, 1) && ok;
-  ok = write_dataset(file, "type", H5T_NATIVE_INT, d.type.data(), d.n, 1) && ok;
-  ok = write_dataset(file, "id", H5T_NATIVE_INT, d.id.data(), d.n, 1) && ok;
-  ok = write_attribute(file, "time", H5T_NATIVE_DOUBLE, &d.time) && ok;
-  ok = write_attribute(file, "step", H5T_NATIVE_LONG, &d.step) && ok;
-  ok = H5Fflush(file, H5F_SCOPE_LOCAL) >= 0 && ok;
-  const ssize_t size = ok ? H5Fget_file_image(file, nullptr, 0) : -1;
-  std::string image(size > 0 ? size : 0, '\0');
-  ok = size > 0 && H5Fget_file_image(file, image.data(), image.size()) == size && ok;
-  ok = H5Fclose(file) >= 0 && ok;
-  if (!ok) throw WriteError(dir_.file(name) + ": HDF5 failed to build the snapshot");
-  dir_.write_atomic(name, image);
-  entries_.push_back({name, d.time, d.n});
+  Hdf5Image image(dir_.file(name));
+  const hid_t root = image.root();
+  const hsize_t n = static_cast<hsize_t>(d.n);
+  std::vector<int> connectivity(d.n);
+  for (int i = 0; i < d.n; ++i) connectivity[i] = i;
+  image.dataset(root, "position", H5T_NATIVE_DOUBLE, d.position.data(), {n, 3}, "m");
+  image.dataset(root, "velocity", H5T_NATIVE_DOUBLE, d.velocity.data(), {n, 3}, "m/s");
+  image.dataset(root, "density", H5T_NATIVE_DOUBLE, d.density.data(), {n}, "kg/m^3");
+  image.dataset(root, "pressure", H5T_NATIVE_DOUBLE, d.pressure.data(), {n}, "Pa");
+  image.dataset(root, "type", H5T_NATIVE_INT, d.type.data(), {n});
+  image.dataset(root, "id", H5T_NATIVE_INT, d.id.data(), {n});
+  image.dataset(root, "connectivity", H5T_NATIVE_INT, connectivity.data(), {n});
+  image.attribute(root, "time", d.time);
+  image.attribute(root, "step", d.step);
+  image.attribute(root, "dimension", static_cast<long>(d.dimension));
+  image.attribute(root, "spacing_m", d.spacing);
+  image.attribute(root, "smoothing_length_m", d.smoothing_length);
+  image.attribute(root, "kernel_support_m", d.support);
+  image.attribute(root, "kernel", d.kernel);
+  image.attribute(root, d.dimension == 2 ? "particle_mass_kg_per_m" : "particle_mass_kg", d.particle_mass);
+  image.attribute(root, d.dimension == 2 ? "particle_volume_m2" : "particle_volume_m3",
+                  std::pow(d.spacing, d.dimension));
+  image.attribute(root, "type_meaning", std::string("0 fluid, 1 solid (grain or wall particle)"));
+  image.attribute(root, "velocity_meaning",
+                  std::string("fluid: particle velocity; solid: the solid's prescribed velocity"));
+  if (d.has_grid) {
+    const GridFields& g = d.grid;
+    const hid_t grid = image.group(root, "grid");
+    std::vector<hsize_t> dims;
+    for (int e = g.dimension - 1; e >= 0; --e) dims.push_back(static_cast<hsize_t>(g.n[e]));
+    std::vector<hsize_t> vector_dims = dims;
+    vector_dims.push_back(3);
+    image.dataset(grid, "velocity", H5T_NATIVE_DOUBLE, g.velocity.data(), vector_dims, "m/s");
+    image.dataset(grid, "pressure", H5T_NATIVE_DOUBLE, g.pressure.data(), dims, "Pa");
+    image.dataset(grid, "fluid", H5T_NATIVE_INT, g.fluid.data(), dims);
+    image.attribute(grid, "spacing_m", g.dx);
+    image.attribute(grid, "origin_m", 0.5 * g.dx);
+    image.attribute(grid, "meaning",
+                    std::string("the particle lattice's points (i + 1/2) dx, z slowest, x fastest; fluid 1, solid 0; "
+                                "solid points: the solid's velocity, pressure NaN"));
+  }
+  dir_.write_atomic(name, image.bytes());
+  meta_ = d;
+  meta_.position.clear(), meta_.velocity.clear(), meta_.density.clear(), meta_.pressure.clear();
+  meta_.type.clear(), meta_.id.clear(), meta_.grid.velocity.clear(), meta_.grid.pressure.clear();
+  meta_.grid.fluid.clear();
+  entries_.push_back({name, d.time, d.n, d.has_grid});
   write_index();
 }
 
 void SnapshotSeries::save(Archive& a) const {
   auto& t = a.reals["snapshots.time"];
   auto& n = a.integers["snapshots.n"];
-  t.clear(), n.clear();
-  for (const auto& e : entries_) t.push_back(e.time), n.push_back(e.n);
+  auto& grid = a.integers["snapshots.grid"];
+  t.clear(), n.clear(), grid.clear();
+  for (const auto& e : entries_) t.push_back(e.time), n.push_back(e.n), grid.push_back(e.grid);
+  a.reals["snapshots.lengths"] = {meta_.spacing, meta_.smoothing_length, meta_.support, meta_.particle_mass,
+                                  meta_.grid.dx};
+  a.integers["snapshots.shape"] = {meta_.dimension, meta_.grid.dimension, meta_.grid.n[0], meta_.grid.n[1],
+                                   meta_.grid.n[2]};
+  a.texts["snapshots.kernel"] = meta_.kernel;
 }
 
 void SnapshotSeries::restore(const Archive& a) {
   const auto& t = a.real_array("snapshots.time");
   const auto& n = a.integer_array("snapshots.n");
-  if (t.size() != n.size()) throw ArchiveError("'snapshots.*' is malformed");
+  const auto& grid = a.integer_array("snapshots.grid");
+  const auto& lengths = a.real_array("snapshots.lengths");
+  const auto& shape = a.integer_array("snapshots.shape");
+  if (t.size() != n.size() || grid.size() != n.size() || lengths.size() != 5 || shape.size() != 5)
+    throw ArchiveError("'snapshots.*' is malformed");
+  meta_.spacing = lengths[0], meta_.smoothing_length = lengths[1], meta_.support = lengths[2];
+  meta_.particle_mass = lengths[3], meta_.grid.dx = lengths[4];
+  meta_.dimension = static_cast<int>(shape[0]), meta_.grid.dimension = static_cast<int>(shape[1]);
+  for (int d = 0; d < 3; ++d) meta_.grid.n[d] = static_cast<int>(shape[2 + d]);
+  meta_.kernel = a.text("snapshots.kernel");
   entries_.clear();
   std::error_code ec;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const std::string name = snapshot_name(static_cast<int>(i));
     if (!fs::exists(dir_.file(name), ec))
       throw ArchiveError(dir_.file(name) + " is missing: the checkpoint's snapshots must stay in place");
-    entries_.push_back({name, t[i], static_cast<int>(n[i])});
+    entries_.push_back({name, t[i], static_cast<int>(n[i]), grid[i] != 0});
   }
   // Snapshots after the checkpoint: the continued run writes its own.
   for (int i = count(); fs::exists(dir_.file(snapshot_name(i)), ec); ++i) fs::remove(dir_.file(snapshot_name(i)), ec);
   if (!entries_.empty()) write_index();
 }
 
-void SnapshotSeries::write_index() const {
-  // The XDMF index lists every snapshot so far: points with attributes.
+std::string SnapshotSeries::particle_grid(const Entry& e) const {
+  const std::string n = std::to_string(e.n), n3 = n + " 3";
   std::ostringstream x;
   x.precision(12);
-  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const auto& e : entries_) {
-    auto item = [&](const char* path, const char* type, int cols) {
-      std::ostringstream s;
-      s << "<DataItem Dimensions=\"" << e.n << (cols > 1 ? " 3" : "") << "\" NumberType=\"" << type << "\" Precision=\""
-        << (std::string(type) == "Float" ? 8 : 4) << "\" Format=\"HDF\">" << e.file << ":/" << path << "</DataItem>";
-      return s.str();
-    };
-    x << "   <Grid Name=\"step\" GridType=\"Uniform\">\n    <Time Value=\"" << e.time << "\"/>\n"
-      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << e.n << "\"/>\n"
-      << "    <Geometry GeometryType=\"XYZ\">" << item("position", "Float", 3) << "</Geometry>\n"
-      << "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">" << item("velocity", "Float", 3)
-      << "</Attribute>\n"
-      << "    <Attribute Name=\"density\" Center=\"Node\">" << item("density", "Float", 1) << "</Attribute>\n"
-      << "    <Attribute Name=\"pressure\" Center=\"Node\">" << item("pressure", "Float", 1) << "</Attribute>\n"
-      << "    <Attribute Name=\"type\" Center=\"Node\">" << item("type", "Int", 1) << "</Attribute>\n"
-      << "    <Attribute Name=\"id\" Center=\"Node\">" << item("id", "Int", 1) << "</Attribute>\n"
-      << "   </Grid>\n";
-  }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  dir_.write_atomic("snapshots.xmf", x.str());
+  x << "   <Grid Name=\"particles\" GridType=\"Uniform\">\n    <Time Value=\"" << e.time << "\"/>\n"
+    << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">"
+    << hdf_item(e.file, "connectivity", n, false) << "</Topology>\n"
+    << "    <Geometry GeometryType=\"XYZ\">" << hdf_item(e.file, "position", n3, true) << "</Geometry>\n"
+    << "    <Attribute Name=\"velocity_m_per_s\" AttributeType=\"Vector\" Center=\"Node\">"
+    << hdf_item(e.file, "velocity", n3, true) << "</Attribute>\n"
+    << "    <Attribute Name=\"density_kg_per_m3\" Center=\"Node\">" << hdf_item(e.file, "density", n, true)
+    << "</Attribute>\n"
+    << "    <Attribute Name=\"pressure_Pa\" Center=\"Node\">" << hdf_item(e.file, "pressure", n, true)
+    << "</Attribute>\n"
+    << "    <Attribute Name=\"type\" Center=\"Node\">" << hdf_item(e.file, "type", n, false) << "</Attribute>\n"
+    << "    <Attribute Name=\"id\" Center=\"Node\">" << hdf_item(e.file, "id", n, false) << "</Attribute>\n"
+    << grid_constant("spacing_m", meta_.spacing) << grid_constant("smoothing_length_m", meta_.smoothing_length)
+    << grid_constant("kernel_support_m", meta_.support)
+    << grid_constant(meta_.dimension == 2 ? "particle_mass_kg_per_m" : "particle_mass_kg", meta_.particle_mass)
+    << "    <Information Name=\"type\" Value=\"0 fluid, 1 solid (grain or wall particle)\"/>\n"
+    << "    <Information Name=\"kernel\" Value=\"" << meta_.kernel << "\"/>\n"
+    << "   </Grid>\n";
+  return x.str();
+}
+
+std::string SnapshotSeries::field_grid(const Entry& e) const {
+  const GridFields& g = meta_.grid;
+  // ParaView lays a 2DCoRectMesh in the y-z plane: a 2D grid is one layer
+  // of a 3D one, at z = 0 like the particles.
+  const std::string spacing = format_number(g.dx), origin = format_number(0.5 * g.dx);
+  const std::string dims =
+      std::to_string(g.dimension == 3 ? g.n[2] : 1) + " " + std::to_string(g.n[1]) + " " + std::to_string(g.n[0]);
+  std::ostringstream x;
+  x.precision(12);
+  x << "   <Grid Name=\"fields\" GridType=\"Uniform\">\n    <Time Value=\"" << e.time << "\"/>\n"
+    << "    <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << dims << "\"/>\n"
+    << "    <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
+    << "     <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
+    << (g.dimension == 3 ? origin : "0") << " " << origin << " " << origin << "</DataItem>\n"
+    << "     <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">" << spacing << " "
+    << spacing << " " << spacing << "</DataItem>\n    </Geometry>\n"
+    << "    <Attribute Name=\"velocity_m_per_s\" AttributeType=\"Vector\" Center=\"Node\">"
+    << hdf_item(e.file, "grid/velocity", dims + " 3", true) << "</Attribute>\n"
+    << "    <Attribute Name=\"pressure_Pa\" Center=\"Node\">" << hdf_item(e.file, "grid/pressure", dims, true)
+    << "</Attribute>\n"
+    << "    <Attribute Name=\"fluid\" Center=\"Node\">" << hdf_item(e.file, "grid/fluid", dims, false)
+    << "</Attribute>\n"
+    << grid_constant("spacing_m", g.dx) << "   </Grid>\n";
+  return x.str();
+}
+
+void SnapshotSeries::write_index() const {
+  // Every snapshot so far, as a temporal collection.
+  auto index = [&](const char* file, const char* name, auto&& grid, bool fields) {
+    std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n  <Grid Name=\"" + std::string(name) +
+                    "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const auto& e : entries_)
+      if (!fields || e.grid) x += grid(e);
+    x += "  </Grid>\n </Domain>\n</Xdmf>\n";
+    dir_.write_atomic(file, x);
+  };
+  index(
+      "snapshots.xmf", "particles", [&](const Entry& e) { return particle_grid(e); }, false);
+  if (!entries_.empty() && entries_.back().grid)
+    index(
+        "fields.xmf", "fields", [&](const Entry& e) { return field_grid(e); }, true);
 }
 
 }  // namespace poresph

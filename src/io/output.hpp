@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/grid_fields.hpp"
 #include "core/archive.hpp"
 
 namespace poresph {
@@ -63,17 +64,27 @@ class CsvWriter {
   std::ofstream out_;
 };
 
-// Particle fields of one snapshot, on the host, positions padded to 3D.
+// Particle fields of one snapshot, on the host, positions padded to 3D, and
+// what ParaView or h5py need to interpret them.
 struct SnapshotData {
-  double time = 0.0;
+  double time = 0.0;  // [s]
   long step = 0;
   int n = 0;
-  std::vector<double> position, velocity;  // n x 3
-  std::vector<double> density, pressure;   // n
-  std::vector<int> type, id;               // n
+  std::vector<double> position, velocity;  // n x 3 [m], [m/s]; solids: their prescribed velocity
+  std::vector<double> density, pressure;   // n [kg/m^3], [Pa]
+  std::vector<int> type, id;               // n; type 0 fluid, 1 solid
+  int dimension = 3;
+  double spacing = 0.0;           // [m]
+  double smoothing_length = 0.0;  // h [m]
+  double support = 0.0;           // kernel support radius [m]
+  double particle_mass = 0.0;     // [kg] (2D: per metre of depth, kg/m)
+  std::string kernel;
+  bool has_grid = false;
+  GridFields grid;  // with has_grid
 };
 
-// snapshot_NNNNNN.h5 files plus snapshots.xmf that lists them all.
+// snapshot_NNNNNN.h5 files plus the XDMF indexes ParaView opens:
+// snapshots.xmf (the particles) and, with grid fields, fields.xmf.
 class SnapshotSeries {
  public:
   explicit SnapshotSeries(const OutputDir& dir) : dir_(dir) {}
@@ -90,7 +101,11 @@ class SnapshotSeries {
     std::string file;
     double time;
     int n;
+    bool grid;
   };
+  std::string particle_grid(const Entry& e) const;
+  std::string field_grid(const Entry& e) const;
+  SnapshotData meta_;  // of the last snapshot written: dimension, spacing, grid size
   const OutputDir& dir_;
   std::vector<Entry> entries_;
 };

@@ -110,6 +110,7 @@ struct Scene {
   // Output
   double sample_interval = 0.0;    // time-series row every this many s; 0: 200 rows per run, 5 per window
   double snapshot_interval = 0.0;  // particle snapshot every this many s; 0: none
+  bool grid_fields = true;         // snapshots carry velocity and pressure on the lattice's points
   bool plane_velocities = false;   // sample the paper's two plane averages
 };
 

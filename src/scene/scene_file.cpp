@@ -161,7 +161,11 @@ const std::vector<Key>& schema() {
        "poresph run: write a checkpoint every this many seconds of wall-clock time (marching or steady solver)."},
       {"output.sample_interval", "number", "s", "end_time / 200, at most window / 5",
        "Interval of the time-series rows."},
-      {"output.snapshot_interval", "number", "s", "0 (none)", "Interval of HDF5 particle snapshots."},
+      {"output.snapshot_interval", "number", "s", "0 (none)",
+       "Interval of HDF5 snapshots (snapshots.xmf for ParaView); the steady solver writes one, of its answer, when "
+       "set."},
+      {"output.grid_fields", "boolean", "", "true",
+       "With each snapshot, velocity and pressure on the particle lattice's points (fields.xmf for ParaView)."},
       {"output.plane_velocities", "boolean", "", "false",
        "Sample the paper's plane averages (the fluid of the lattice row nearest the first grain's centre and of the "
        "row nearest one spacing below it) into the time series."},
@@ -842,6 +846,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.checkpoint_wall_interval = positive(n, "run.checkpoint_wall_interval");
   if (auto n = get("output", "sample_interval")) s.sample_interval = positive(n, "output.sample_interval");
   if (auto n = get("output", "snapshot_interval")) s.snapshot_interval = positive(n, "output.snapshot_interval");
+  if (auto n = get("output", "grid_fields")) s.grid_fields = r.boolean(n, "output.grid_fields");
   if (auto n = get("output", "plane_velocities")) s.plane_velocities = r.boolean(n, "output.plane_velocities");
 
   if (has_image) read_image_table(s, r, table("image"));

@@ -14,8 +14,6 @@ const char* to_string(DtLimiter l) {
       return "viscous";
     case DtLimiter::Force:
       return "force";
-    case DtLimiter::EndTime:
-      return "end time";
     case DtLimiter::Damping:
       return "acoustic damping";
     case DtLimiter::Skin:

@@ -11,7 +11,7 @@
 
 namespace poresph {
 
-enum class DtLimiter { Acoustic, Viscous, Force, EndTime, Damping, Skin };
+enum class DtLimiter { Acoustic, Viscous, Force, Damping, Skin };
 const char* to_string(DtLimiter l);
 
 // Running steps; Paused (t_stop reached) and NeedsRebuild wait for the host;
@@ -130,7 +130,8 @@ struct BeginStep {
     int limiter = 0;
     double dt = rule(v_max, compat::sqrt(s.a2), limiter);
     if (moving && dt * v_max > half_skin) dt = half_skin / v_max, limiter = static_cast<int>(DtLimiter::Skin);
-    if (t_stop - s.time < dt) dt = t_stop - s.time, limiter = static_cast<int>(DtLimiter::EndTime);
+    // A step clipped to land on t_stop keeps its binding limit as limiter.
+    if (t_stop - s.time < dt) dt = t_stop - s.time;
     if (moving && s.drift + 0.5 * dt * v_max > half_skin) {
       s.status = NeedsRebuild;
       return;

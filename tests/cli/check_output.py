@@ -68,6 +68,26 @@ if planes:
         value = float(rows[-1][column])
         assert slab.sum() > 0 and value != 0.0, f"{column}: {slab.sum()} particles, value {value}"
         assert abs(v[slab, axis].mean() - value) <= 1e-8 * abs(value), (column, v[slab, axis].mean(), value)
+# Solid particles carry their solid's velocity (a grain's: 0), not the dummy
+# velocity of the wall model.
+assert np.all(v[~fluid] == 0), np.abs(v[~fluid]).max()
+# Fields on the lattice's points: each fluid particle's own values with fixed
+# particles; with moving ones the interpolant's mean is the particles'.
+with h5py.File(f"{run}/{file}", "r") as h5:
+    grid_v = h5["grid/velocity"][...].reshape(-1, 3)
+    grid_fluid = h5["grid/fluid"][...].ravel() == 1
+    dx = h5["grid"].attrs["spacing_m"]
+    shape = h5["grid/fluid"].shape[::-1]
+assert grid_fluid.sum() >= result["particles"]["fluid"] * (1 if result["scene"]["particles"] != "moving" else 0.9)
+assert not np.isnan(grid_v[grid_fluid]).any()
+if result["scene"]["particles"] != "moving":
+    index = np.floor(x[fluid, :2] / dx).astype(int)
+    k = index[:, 0] + shape[0] * index[:, 1]
+    assert np.array_equal(grid_v[k], v[fluid]), "grid fields differ from the fixed particles' values"
+else:
+    ratio = grid_v[grid_fluid, 1].mean() / v[fluid, 1].mean()
+    assert abs(ratio - 1) < 0.01, f"interpolated mean velocity {ratio:.4f} of the particles'"
+print(f"grid fields {'x'.join(map(str, shape))}: mean u_y {grid_v[grid_fluid, 1].mean():.4g} m/s")
 print(f"plane averages {', '.join(f'{c} {float(rows[-1][c]):.4g}' for c in planes) or 'not sampled'}")
 print(f"read back {len(grids)} snapshots of {n} particles: kinetic energy {ke:.6g} J, mean u_y {mean_u:.4g} m/s; "
       f"{result['state_readbacks']} step-state read-backs in {result['steps']} steps")

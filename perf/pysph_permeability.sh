@@ -39,7 +39,7 @@ t_pysph = float(re.search(r"Run took: ([0-9.e+-]+) secs", open(f"{work}/pysph.lo
 print(f"lattice_cylinders permeability, solid fraction 0.1257, exact k = {exact:.4g} m^2 ({r['permeability']['reference_source']})")
 print(f"  PySPH 1.0b1 (TVF, moving, to t = {data['solver_data']['t']:.0f} s): k = {k_pysph:.4g} m^2, "
       f"error {100 * (k_pysph / exact - 1):+.2f} %, {t_pysph:.1f} s ({threads} threads)")
-print(f"  poresph (fixed particles, {r['status']} at t = {r['simulated_time_s']:.0f} s): k = {r['permeability']['k_darcy_m2']:.4g} m^2, "
+print(f"  poresph (fixed particles, {r['status']} at t = {r['simulated_time_s']:.0f} s): k = {r['permeability']['k_m2']:.4g} m^2, "
       f"error {100 * r['permeability']['relative_error']:+.2f} %, {r['wall_time_s']:.1f} s ({threads} threads)")
 print(f"  run-time ratio PySPH / poresph: {t_pysph / r['wall_time_s']:.1f}")
 PY

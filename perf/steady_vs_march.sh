@@ -21,7 +21,7 @@ k = r.get("permeability", {})
 work = (f"{r['steady_solver']['force_evaluations']} evaluations" if "steady_solver" in r else f"{r['steps']} steps")
 err = f"{100 * k['relative_error']:+.2f} %" if "relative_error" in k else "n/a"
 print(f"| {sys.argv[2]} | {sys.argv[3]} | {r['particles']['fluid'] + r['particles']['solid']} | {work} | "
-      f"{r['wall_time_s']:.1f} | {k.get('k_darcy_m2', float('nan')):.5g} | {err} | {r['status']} |")
+      f"{r['wall_time_s']:.1f} | {k.get('k_m2', float('nan')):.5g} | {err} | {r['status']} |")
 PY
 }
 echo "| case | method | particles | work | wall [s] | k [m^2] | error | status |"

@@ -69,6 +69,23 @@ add_test(NAME ${POREPH_BACKEND}.cli.batch_progress
                  --progress-interval 0.01)
 set_tests_properties(${POREPH_BACKEND}.cli.batch_progress PROPERTIES
                      PASS_REGULAR_EXPRESSION "\nporesph: +[0-9.]+% step [0-9]+ t=[^\n]* \\((acoustic|viscous|force)\\) U_s=[^\n]*\nporesph: +[0-9.]+% step")
+# Units and regime: k in m^2, darcy and mD, k / d^2, Re and Ma with their
+# definitions; a medium without an exact solution says so (no 0 % error).
+add_test(NAME ${POREPH_BACKEND}.cli.units_regime
+         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/units_regime --overwrite --quiet
+                 --set "cell.size=[0.014,0.021]" --set "run.end_time=0.005")
+set_tests_properties(${POREPH_BACKEND}.cli.units_regime PROPERTIES
+                     PASS_REGULAR_EXPRESSION "k = [0-9.e+-]+ m\\^2 = [0-9.e+-]+ darcy = [0-9.e+-]+ mD\n  k / d\\^2 = [0-9.e+-]+ with the grain \\(Sauter\\) diameter d = 0.004 m.*no exact reference for this medium.*regime: Re = [0-9.e+-]+ \\(rho U_i d / mu, .*; Ma = [0-9.e+-]+ \\(max \\|u\\| / c\\)")
+# check plans the run: the regime from a k estimate, and dt, steps and wall
+# time from a short measured sample (marching and steady solver).
+add_test(NAME ${POREPH_BACKEND}.cli.check_plan_march
+         COMMAND ${POREPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.steady_tolerance=0.001)
+set_tests_properties(${POREPH_BACKEND}.cli.check_plan_march PROPERTIES
+                     PASS_REGULAR_EXPRESSION "particles: 732 fluid \\+ 48 solid.*memory: about.*plan:\n    estimate from the exact reference k = [0-9.e+-]+ m\\^2: U_s ~ .*regime: Re ~ [0-9.e+-]+ .*Ma ~ [0-9.e+-]+.*dt = [0-9.e+-]+ s \\(acoustic limit\\), [0-9.e+-]+ particle-steps/s measured.*to run.end_time = 0.02 s: [0-9.e+-]+ steps, about [0-9.e+-]+ s wall.*to steady state")
+add_test(NAME ${POREPH_BACKEND}.cli.check_plan_steady
+         COMMAND ${POREPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml)
+set_tests_properties(${POREPH_BACKEND}.cli.check_plan_steady PROPERTIES
+                     PASS_REGULAR_EXPRESSION "steady solver: pseudo time step [0-9.e+-]+ s, [0-9.e+-]+ s per iteration.*at most run.max_iterations = 5000 iterations: [0-9.e+-]+ s wall")
 add_test(NAME ${POREPH_BACKEND}.cli.no_overwrite
          COMMAND ${CLI_DIR}/expect.sh 2 "not empty.*--overwrite" ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke)
 set_tests_properties(${POREPH_BACKEND}.cli.no_overwrite PROPERTIES FIXTURES_REQUIRED smoke_run)
@@ -112,7 +129,7 @@ add_test(NAME ${POREPH_BACKEND}.cli.darcy_fit
          COMMAND ${POREPH_EXE} permeability ${PROJECT_SOURCE_DIR}/cases/smoke.toml --forces 4.9,9.8
                  --set run.end_time=0.05 -o ${RUNS}/darcy --overwrite)
 set_tests_properties(${POREPH_BACKEND}.cli.darcy_fit PROPERTIES
-                     PASS_REGULAR_EXPRESSION "k = [0-9.e+-]+ m\\^2 = .* darcy, relative residual")
+                     PASS_REGULAR_EXPRESSION "k = [0-9.e+-]+ m\\^2 = .* darcy = .* mD, relative residual")
 add_test(NAME ${POREPH_BACKEND}.cli.convergence
          COMMAND ${POREPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --per-diameter 6,8
                  --set run.end_time=0.03 -o ${RUNS}/convergence --overwrite)

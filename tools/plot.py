@@ -105,7 +105,7 @@ def fractions(out, runs):
     exact = "exact: Zick & Homsy, Sangani & Acrivos" if dim == 3 else "exact: Sangani & Acrivos, Drummond & Tahir"
     fig, ax = plt.subplots(figsize=(5, 4))
     ax.semilogy(c, [r["permeability"]["reference_m2"] for r in res], "s-", mfc="none", label=exact)
-    ax.semilogy(c, [r["permeability"]["k_darcy_m2"] for r in res], "o", label="poresph")
+    ax.semilogy(c, [r["permeability"]["k_m2"] for r in res], "o", label="poresph")
     if dim == 3:
         ax.semilogy(*zip(*PAPER_SPH), "x", ms=9, label="Pereira et al. SPH")
     ax.set_xlabel("solid fraction")

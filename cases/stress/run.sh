@@ -88,7 +88,7 @@ case_ low-viscosity 0 "r['final']['max_density_deviation'] < 1e-3" base-2d.toml 
 # particles handed their compression back to the fluid (test LinearModes).
 case_ low-viscosity-6-per-diameter 0 "r['final']['max_density_deviation'] < 1e-3" base-2d.toml --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set resolution.per_diameter=6 --set run.end_time=0.1 --set run.steady_tolerance=0
 # Touching spheres (0.5236): fluid trapped at the contacts; stable and bounded.
-case_ touching-spheres 0 "r['final']['max_density_deviation'] < 0.05 and r['permeability']['k_darcy_m2'] > 0" base-3d.toml
+case_ touching-spheres 0 "r['final']['max_density_deviation'] < 0.05 and r['permeability']['k_m2'] > 0" base-3d.toml
 if [ $reduced = 0 ]; then
   # Re ~ 100: moving particles stay bounded (since the acoustic-damping
   # limit), and so does Eulerian (fixed with convection) since its convective

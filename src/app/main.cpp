@@ -160,15 +160,8 @@ int main(int argc, char* argv[]) {
   try {
     const std::string file = *check ? check_file : opt.scene_file;
     const poresph::Scene scene = poresph::load_scene(file, overrides);
-    if (*check) {
-      std::printf("%s: valid (%dD, spacing %g m)\n", file.c_str(), scene.dim, scene.dx);
-      poresph::checked_geometry(scene, true);
-      if (const auto ref = poresph::exact_reference(scene); ref.k > 0)
-        std::printf("  exact reference: k = %.6g m^2 at solid fraction %.6g (%s)\n", ref.k,
-                    poresph::nominal_solid_fraction(scene), ref.source.c_str());
-      return 0;
-    }
-    if (!opt.restart.empty()) {
+    if (*check) std::printf("%s: valid (%dD, spacing %g m)\n", file.c_str(), scene.dim, scene.dx);
+    if (!opt.restart.empty() && !*check) {
       if (!opt.output.empty() && opt.output != opt.restart) {
         std::fprintf(stderr, "poresph: --restart %s continues in that directory: leave out --output %s\n",
                      opt.restart.c_str(), opt.output.c_str());
@@ -187,10 +180,12 @@ int main(int argc, char* argv[]) {
     for (auto& a : kokkos_args) kargv.push_back(a.data());
     int kargc = static_cast<int>(kargv.size());
     poresph::compat::initialize(kargc, kargv.data());
-    poresph::install_stop_handlers();
+    if (!*check) poresph::install_stop_handlers();
     int status = 0;
     try {
-      if (*perm)
+      if (*check)
+        poresph::check_scene(scene);
+      else if (*perm)
         status = poresph::darcy_fit(scene, forces, opt);
       else if (*tensor)
         status = poresph::permeability_tensor(scene, opt);

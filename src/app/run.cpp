@@ -14,6 +14,7 @@
 #include "analysis/flow_stats.hpp"
 #include "analysis/grid_sampling.hpp"
 #include "analysis/references.hpp"
+#include "analysis/regime.hpp"
 #include "analysis/steady_state.hpp"
 #include "core/config.hpp"
 #include "core/format.hpp"
@@ -90,12 +91,11 @@ SnapshotData snapshot(const SolverT& solver, const PoreGrid& grid) {
   return s;
 }
 
-// What a grain scene's permeability is compared with: porosities, the
-// Reynolds number of the last sample, and the exact reference for a single
-// grain in the periodic cell (simple cubic or square array).
+// What a grain scene's permeability is compared with: porosities and the
+// exact reference for a single grain in the periodic cell (simple cubic or
+// square array).
 struct Permeability {
   bool available = false;
-  double reynolds = 0;
   double porosity_discrete = 0, porosity_nominal = 0, solid_fraction = 0;
   Reference reference{0, ""};
   // The same reference at the solid fraction of the grain's particles
@@ -104,17 +104,13 @@ struct Permeability {
 };
 
 template <int D>
-Permeability permeability(const Scene& s, const FlowStats& f, int nfluid, int nsolid) {
+Permeability permeability(const Scene& s, int nfluid, int nsolid) {
   Permeability k;
   double g2 = 0;
   for (int d = 0; d < D; ++d) g2 += s.body_force[d] * s.body_force[d];
   if (g2 == 0) return k;
-  const double g = std::sqrt(g2);
-  double ui = 0, volume = 1;
-  for (int d = 0; d < D; ++d) {
-    ui += f.mean[d] * s.body_force[d] / g;
-    volume *= s.box[d];
-  }
+  double volume = 1;
+  for (int d = 0; d < D; ++d) volume *= s.box[d];
   double diameter = 0;
   for (const auto& sp : s.solids) {
     if (sp.kind != SolidSpec::Sphere) return k;  // walls: not a grain array
@@ -124,7 +120,6 @@ Permeability permeability(const Scene& s, const FlowStats& f, int nfluid, int ns
   k.solid_fraction = nominal_solid_fraction(s);
   k.porosity_nominal = 1 - k.solid_fraction;
   k.porosity_discrete = nfluid * std::pow(s.dx, D) / volume;
-  k.reynolds = s.rho0 * std::abs(ui) * (diameter > 0 ? diameter : s.box[0]) / s.mu;
   k.reference = exact_reference(s);
   if (k.reference.k > 0) {
     // The same cell around a grain of the particles' volume.
@@ -359,7 +354,7 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
   const double throughput = double(result.particles) * result.steps / result.wall_time;
   // An unstable run measured nothing: no permeability is reported for it.
   Permeability k;
-  if (result.exit_code == 0) k = permeability<D>(s, stats, solver.fluid_count(), geo.solid);
+  if (result.exit_code == 0) k = permeability<D>(s, solver.fluid_count(), geo.solid);
   double k_interstitial = 0.0;
   if (g > 0 && result.exit_code == 0) {
     result.body_force = g;
@@ -369,13 +364,17 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
     // The paper's interstitial variant, scaled like the steady estimate.
     const double us = along(stats.superficial);
     k_interstitial = us != 0.0 ? result.k * along(stats.mean) / us : 0.0;
-    result.reynolds = k.reynolds;
     result.reference = k.reference.k;
     result.reference_discrete = k.reference_discrete;
     result.reference_source = k.reference.source;
     for (int d = 0; d < D; ++d) result.superficial_vector[d] = stats.superficial[d];
     result.tortuosity = along(stats.mean) != 0 ? stats.mean_speed / along(stats.mean) : 0.0;
   }
+  const double max_fluid_speed = steady_solver ? max_speed<D>(solver) : solver.last_step().v_max;
+  const Regime regime = flow_regime(s.rho0, s.mu, s.c, geo.sauter_diameter, result.interstitial, result.superficial,
+                                    result.k, max_fluid_speed);
+  result.reynolds = regime.reynolds;
+  result.mach = regime.mach;
   result.porosity = geo.porosity;
   result.specific_surface = geo.specific_surface;
   result.sauter_diameter = geo.sauter_diameter;
@@ -490,16 +489,18 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
                        {"sigma_m_per_s", o.march->fit().sigma},
                        {"tau_s", o.march->fit().tau}};
   if (k.available) {
-    json perm = {{"k_darcy_m2", result.k},
+    json perm = {{"k_m2", result.k},
+                 {"k_darcy", result.k / darcy_m2},
+                 {"k_millidarcy", result.k / millidarcy_m2},
                  {"k_interstitial_m2", k_interstitial},
                  {"superficial_velocity_m_per_s", result.superficial},
                  {"solid_fraction", k.solid_fraction},
                  {"porosity_nominal", k.porosity_nominal},
                  {"porosity_discrete", k.porosity_discrete},
-                 {"reynolds", k.reynolds},
                  {"tortuosity", result.tortuosity},
                  {"kozeny_carman_m2", k_kozeny}};
     if (geo.sauter_diameter > 0) perm["k_over_d2"] = result.k / (geo.sauter_diameter * geo.sauter_diameter);
+    if (k.reference.k <= 0) perm["reference"] = "none: no exact solution for this medium";
     if (k.reference.k > 0)
       perm.update({{"reference_m2", k.reference.k},
                    {"reference_source", k.reference.source},
@@ -510,6 +511,12 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
                    {"relative_error_discrete", result.k / k.reference_discrete - 1}});
     j["permeability"] = perm;
   }
+  if (g > 0 && result.exit_code == 0)
+    j["regime"] = {{"reynolds", regime.reynolds},
+                   {"reynolds_definition", regime.reynolds_definition},
+                   {"mach", regime.mach},
+                   {"mach_definition", "max |u| / c over the fluid, c = fluid.sound_speed"},
+                   {"max_fluid_speed_m_per_s", max_fluid_speed}};
   out.write_atomic("result.json", j.dump(2) + "\n");
 
   if (opt.summary) {
@@ -529,27 +536,39 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
     if (s.sound_speed_auto)
       std::printf("  sound speed auto: c = %.4g m/s (Morris et al. 1997 for density variations near %.0e)\n", s.c,
                   auto_density_variation);
-    std::printf("  final: kinetic energy %.4g J, max density deviation %.2e\n", stats.kinetic_energy,
+    std::printf("  final: kinetic energy %.4g %s, max density deviation %.2e\n", stats.kinetic_energy,
+                D == 2 ? "J per metre of depth" : "J",
                 steady_solver ? max_density_deviation<D>(solver) : solver.last_step().density_deviation);
     if (k.available) {
       std::printf(
-          "  permeability (Darcy, superficial velocity %.4g m/s): k = %.4g m^2 = %.4g darcy; interstitial variant "
-          "%.4g m^2\n",
-          result.superficial, result.k, result.k / 9.869233e-13, k_interstitial);
+          "  permeability (Darcy's law, superficial velocity U_s = %.4g m/s): k = %.4g m^2 = %.4g darcy = %.4g mD\n",
+          result.superficial, result.k, result.k / darcy_m2, result.k / millidarcy_m2);
+      if (geo.sauter_diameter > 0)
+        std::printf("  k / d^2 = %.4g with the grain (Sauter) diameter d = %.4g m; interstitial variant %.4g m^2\n",
+                    result.k / (geo.sauter_diameter * geo.sauter_diameter), geo.sauter_diameter, k_interstitial);
       std::printf("  tortuosity <|u|>/<u.e_F> %.4g; Kozeny-Carman (k = porosity^3 / (5 S^2)) %.4g m^2, k / k_KC %.3g\n",
                   result.tortuosity, k_kozeny, k_kozeny > 0 ? result.k / k_kozeny : 0.0);
       if (k.reference.k > 0)
         std::printf("  reference at solid fraction %.4f: %.4g m^2 (%s): error %+.2f %% at %.2f s run time\n",
                     k.solid_fraction, k.reference.k, k.reference.source.c_str(), 100 * (result.k / k.reference.k - 1),
                     result.wall_time);
+      else
+        std::printf("  no exact reference for this medium (%.2f s run time)\n", result.wall_time);
       if (k.reference_discrete > 0)
         std::printf("  against the grain as discretised (solid fraction %.4f): %.4g m^2, error %+.2f %%\n",
                     k.discrete_solid_fraction, k.reference_discrete, 100 * (result.k / k.reference_discrete - 1));
     }
-    if (k.available && k.reynolds > 1.0)
-      std::printf("  note: Re = %.3g above 1: inertia is not negligible, the flow has left the Darcy regime%s\n",
-                  k.reynolds,
-                  s.fixed_particles && !s.convection ? " (and fixed particles drop the convective term)" : "");
+    if (g > 0 && result.exit_code == 0) {
+      std::printf("  regime: Re = %.3g (%s); Ma = %.3g (max |u| / c)\n", regime.reynolds,
+                  regime.reynolds_definition.c_str(), regime.mach);
+      if (regime.reynolds > reynolds_limit)
+        std::printf("  warning: Re = %.3g above %g: inertia is not negligible, the flow has left the Darcy regime%s\n",
+                    regime.reynolds, reynolds_limit,
+                    s.fixed_particles && !s.convection ? " (and fixed particles drop the convective term)" : "");
+      if (regime.mach > mach_limit)
+        std::printf("  warning: Ma = %.3g above %g: compressibility errors of order Ma^2; raise fluid.sound_speed\n",
+                    regime.mach, mach_limit);
+    }
     if (!o.warning.empty()) std::printf("  warning: %s\n", o.warning.c_str());
     if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
     std::printf("  output: %s\n", out.path().c_str());
@@ -991,7 +1010,110 @@ std::vector<RunResult> run_dim(const Scene& s, const std::vector<Forcing>& f) {
   return {};
 }
 
+// `poresph check`: the run's regime and cost, from a permeability estimate
+// (the exact reference, else Kozeny-Carman) and a short sample of the
+// solver measured on this machine.
+template <int D, class Kernel>
+void plan(const Scene& s, const Geometry& geometry) {
+  const GeometryReport& geo = geometry.report;
+  double g = 0.0;
+  for (int d = 0; d < D; ++d) g += s.body_force[d] * s.body_force[d];
+  g = std::sqrt(g);
+  const Reference ref = exact_reference(s);
+  const double k_kc = kozeny_carman(geo.porosity, geo.specific_surface);
+  const double k = ref.k > 0 ? ref.k : k_kc;
+  const double u_s = k * s.rho0 * g / s.mu, u_i = u_s / geo.porosity;
+  // A pore's peak speed is about twice its mean (plane Poiseuille: 1.5).
+  const Regime regime = flow_regime(s.rho0, s.mu, s.c, geo.sauter_diameter, u_i, u_s, k, 2 * u_i);
+  std::printf("  plan:\n");
+  if (g > 0 && k > 0) {
+    std::printf("    estimate from %s k = %.4g m^2: U_s ~ %.3g m/s (superficial), U_i ~ %.3g m/s (interstitial)\n",
+                ref.k > 0 ? "the exact reference" : "Kozeny-Carman", k, u_s, u_i);
+    std::printf("    regime: Re ~ %.3g (%s), Ma ~ %.3g (2 U_i / c)\n", regime.reynolds,
+                regime.reynolds_definition.c_str(), regime.mach);
+    if (regime.reynolds > reynolds_limit)
+      std::printf("    warning: Re above %g: inertia matters, Darcy's law does not hold; lower forcing.body_force\n",
+                  reynolds_limit);
+    if (regime.mach > mach_limit)
+      std::printf("    warning: Ma above %g: compressibility errors of order Ma^2; raise fluid.sound_speed\n",
+                  mach_limit);
+  }
+  Solver<D, Kernel> solver(s, geometry);
+  int limiter = 0;
+  const double dt = solver.time_step_rule()(2 * u_i, g, limiter);
+  const double sample = 0.5;  // seconds of measurement
+  if (s.solver == SolverKind::Steady) {
+    Vec<D> force;
+    for (int d = 0; d < D; ++d) force[d] = s.body_force[d];
+    SteadySolver<D, Kernel> steady(solver, {s.anderson_depth, s.pseudo_steps, s.pseudo_sound_speed, k_kc}, {force});
+    const auto start = Clock::now();
+    long iterations = 0;
+    double seconds = 0.0;
+    while (seconds < sample || iterations < 3) {
+      steady.iterate();
+      ++iterations;
+      seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    }
+    const double per_iteration = seconds / iterations;
+    std::printf("    steady solver: pseudo time step %.3g s, %.3g s per iteration (%ld measured on %s)\n",
+                steady.pseudo_step(), per_iteration, iterations, backend_description().c_str());
+    std::printf(
+        "    at most run.max_iterations = %ld iterations: %.3g s wall; the iterations needed depend on the "
+        "medium (docs/steady-solver.md)\n",
+        s.max_iterations, s.max_iterations * per_iteration);
+    return;
+  }
+  const auto start = Clock::now();
+  long steps = 0;
+  double seconds = 0.0;
+  while (seconds < sample || steps < 3) {
+    solver.advance(1e300, 16);
+    steps += 16;
+    seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  const double rate = steps / seconds;
+  std::printf("    dt = %.3g s (%s limit), %.3g particle-steps/s measured on %s\n", dt,
+              to_string(static_cast<DtLimiter>(limiter)), rate * solver.particles().n, backend_description().c_str());
+  const double end_steps = s.t_end / dt;
+  std::printf("    to run.end_time = %.4g s: %.3g steps, about %.3g s wall\n", s.t_end, end_steps, end_steps / rate);
+  if (s.steady_tolerance > 0 && g > 0 && k > 0) {
+    // The transient decays with the Darcy-Brinkman time rho k / (mu porosity)
+    // or the cell's slowest viscous mode 1 / (nu k_min^2), the longer.
+    double longest = 0.0;
+    for (int d = 0; d < D; ++d) longest = std::max(longest, s.box[d]);
+    const double tau =
+        std::max(s.rho0 * k / (s.mu * geo.porosity), longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu));
+    const double t_steady = std::min(s.t_end, tau * std::log(1 / s.steady_tolerance));
+    std::printf(
+        "    to steady state (run.steady_tolerance = %g): about %.3g s simulated (decay time %.3g s), "
+        "%.3g steps, %.3g s wall\n",
+        s.steady_tolerance, t_steady, tau, t_steady / dt, t_steady / dt / rate);
+  }
+}
+
+template <int D>
+void plan_dim(const Scene& s, const Geometry& geometry) {
+  switch (s.kernel) {
+    case KernelType::CubicSpline:
+      return plan<D, CubicSpline<D>>(s, geometry);
+    case KernelType::WendlandC2:
+      return plan<D, WendlandC2<D>>(s, geometry);
+    case KernelType::Quintic:
+      return plan<D, Quintic<D>>(s, geometry);
+  }
+}
+
 }  // namespace
+
+void check_scene(const Scene& s) {
+  const Geometry geometry = checked_geometry(s, true);
+  if (const auto ref = exact_reference(s); ref.k > 0)
+    std::printf("  exact reference: k = %.6g m^2 at solid fraction %.6g (%s)\n", ref.k, nominal_solid_fraction(s),
+                ref.source.c_str());
+  else
+    std::printf("  no exact reference for this medium\n");
+  s.dim == 2 ? plan_dim<2>(s, geometry) : plan_dim<3>(s, geometry);
+}
 
 std::vector<RunResult> run_forcings(const Scene& s, const std::vector<Forcing>& forcings) {
   return s.dim == 2 ? run_dim<2>(s, forcings) : run_dim<3>(s, forcings);

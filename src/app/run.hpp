@@ -40,10 +40,11 @@ struct RunResult {
   std::array<double, 3> superficial_vector{0, 0, 0};  // U_s at the end [m/s]
   double interstitial = 0.0;                          // mean fluid velocity along F_b [m/s]
   double kinetic_energy = 0.0;                        // of the fluid at the end [J]
-  double reynolds = 0.0;            // rho |u| D / mu with the interstitial velocity and grain diameter
-  double k = 0.0;                   // mu U_s / (rho0 |F_b|) [m^2]
-  double reference = 0.0;           // exact k at this solid fraction [m^2] (0: none)
-  double reference_discrete = 0.0;  // exact k for a grain of the particles' volume [m^2] (0: none)
+  double reynolds = 0.0;                              // flow_regime's (analysis/regime.hpp)
+  double mach = 0.0;                                  // max |u| / c over the fluid
+  double k = 0.0;                                     // mu U_s / (rho0 |F_b|) [m^2]
+  double reference = 0.0;                             // exact k at this solid fraction [m^2] (0: none)
+  double reference_discrete = 0.0;                    // exact k for a grain of the particles' volume [m^2] (0: none)
   std::string reference_source;
   double porosity = 0.0;          // fluid points / lattice points
   double specific_surface = 0.0;  // [1/m]
@@ -62,6 +63,11 @@ struct NoPercolation : SceneError {
 // when no fluid path percolates along the forcing or the run would not fit
 // the machine's memory.
 Geometry checked_geometry(const Scene& scene, bool print);
+
+// poresph check: prints the geometry, the reference and the run's plan
+// (regime estimates; dt, steps and wall time from a short measured sample).
+// Kokkos must be initialised.
+void check_scene(const Scene& scene);
 
 // Runs a scene to its end time or steady state, writing output; throws
 // SceneError/OutputError on bad input.

@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 
+#include "analysis/regime.hpp"
+#include "core/format.hpp"
 #include "geometry/pore_grid.hpp"
 #include "io/output.hpp"
 #include "scene/scene_file.hpp"
@@ -79,21 +82,26 @@ int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOpt
     csv.row({F(i), U(i), slope * F(i), runs[i].reynolds, runs[i].k, double(runs[i].steps), runs[i].wall_time});
   }
   csv.close();
-  std::printf("  slope %.6g s, k = %.6g m^2 = %.6g darcy, relative residual %.2e\n", slope, k, k / 9.869233e-13,
-              residual);
+  std::printf("  slope %.6g s, k = %.6g m^2 = %.6g darcy = %.6g mD, relative residual %.2e\n", slope, k, k / darcy_m2,
+              k / millidarcy_m2, residual);
   if (runs[0].reference > 0)
     std::printf("  reference %.6g m^2 (%s): error %+.2f %%\n", runs[0].reference, runs[0].reference_source.c_str(),
                 100 * (k / runs[0].reference - 1));
+  else
+    std::printf("  no exact reference for this medium\n");
   if (nonlinear)
     std::printf("  warning: the points leave the linear (Darcy) regime (deviation above 2 %% or Re above 1)\n");
-  const nlohmann::ordered_json j = {{"scene", base.name},
-                                    {"slope_s", slope},
-                                    {"k_m2", k},
-                                    {"k_darcy", k / 9.869233e-13},
-                                    {"relative_residual", residual},
-                                    {"reference_m2", runs[0].reference},
-                                    {"relative_error", runs[0].reference > 0 ? k / runs[0].reference - 1 : 0.0},
-                                    {"linear", !nonlinear}};
+  nlohmann::ordered_json j = {{"scene", base.name},
+                              {"slope_s", slope},
+                              {"k_m2", k},
+                              {"k_darcy", k / darcy_m2},
+                              {"k_millidarcy", k / millidarcy_m2},
+                              {"relative_residual", residual},
+                              {"linear", !nonlinear}};
+  if (runs[0].reference > 0)
+    j.update({{"reference_m2", runs[0].reference}, {"relative_error", k / runs[0].reference - 1}});
+  else
+    j["reference"] = "none: no exact solution for this medium";
   out.write_atomic("permeability.json", j.dump(2) + "\n");
   return 0;
 }
@@ -138,16 +146,19 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
         csv.close();  // the rows finished so far
         return sub_run_failed(r, sub);
       }
-      const double err = r.reference > 0 ? r.k / r.reference - 1 : 0.0;
-      const double err_d = r.reference_discrete > 0 ? r.k / r.reference_discrete - 1 : 0.0;
-      // No discretised reference past touching spheres (the grain's particles
-      // can exceed the packing's fraction): printed as n/a, not as zero.
-      char vs_discrete[32] = "n/a";
-      if (r.reference_discrete > 0) std::snprintf(vs_discrete, sizeof vs_discrete, "%+.2f%%", 100 * err_d);
-      std::printf("  %6s %6d %10d %11ld %9.1f %12.5g %12.5g %+8.2f%% %14s\n", solver, n, r.particles,
-                  r.force_evaluations, r.wall_time, r.k, r.reference, 100 * err, vs_discrete);
-      csv.row({double(n), s.dx, double(r.particles), double(r.force_evaluations), r.wall_time, r.k, r.reference, err,
-               r.reference_discrete, err_d, r.kinetic_energy},
+      // Without a reference (no exact solution, or none for the grain's
+      // particles past touching spheres) the error is n/a and NaN in the CSV,
+      // never zero.
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const double err = r.reference > 0 ? r.k / r.reference - 1 : nan;
+      const double err_d = r.reference_discrete > 0 ? r.k / r.reference_discrete - 1 : nan;
+      auto percent = [](double e) { return std::isnan(e) ? std::string("n/a") : format("%+.2f%%", 100 * e); };
+      std::printf("  %6s %6d %10d %11ld %9.1f %12.5g %12s %9s %14s\n", solver, n, r.particles, r.force_evaluations,
+                  r.wall_time, r.k, r.reference > 0 ? format("%.5g", r.reference).c_str() : "none",
+                  percent(err).c_str(), percent(err_d).c_str());
+      csv.row({double(n), s.dx, double(r.particles), double(r.force_evaluations), r.wall_time, r.k,
+               r.reference > 0 ? r.reference : nan, err, r.reference_discrete > 0 ? r.reference_discrete : nan, err_d,
+               r.kinetic_energy},
               solver);
     }
   csv.close();
@@ -155,8 +166,6 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
 }
 
 namespace {
-
-constexpr double darcy = 9.869233e-13;  // m^2
 
 void print_matrix(const char* title, const Eigen::MatrixXd& k, double unit) {
   std::printf("  %s\n", title);
@@ -239,12 +248,12 @@ int permeability_tensor(const Scene& base, const RunOptions& opt) {
   asymmetry = norm > 0 ? asymmetry / norm : 0.0;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sym);
   print_matrix("k [m^2] (column j: forcing along j)", K, 1.0);
-  print_matrix("k [darcy]", K, darcy);
-  print_matrix("k [millidarcy]", K, 1e-3 * darcy);
+  print_matrix("k [darcy]", K, darcy_m2);
+  print_matrix("k [millidarcy]", K, millidarcy_m2);
   print_matrix("symmetric part [m^2]", sym, 1.0);
   std::printf("  principal values [m^2] and directions (columns):\n");
   for (int i = D - 1; i >= 0; --i) {
-    std::printf("    %13.6g (%9.4g mD) along (", eig.eigenvalues()(i), eig.eigenvalues()(i) / (1e-3 * darcy));
+    std::printf("    %13.6g (%9.4g mD) along (", eig.eigenvalues()(i), eig.eigenvalues()(i) / millidarcy_m2);
     for (int d = 0; d < D; ++d) std::printf("%s%+.4f", d ? ", " : "", eig.eigenvectors()(d, i));
     std::printf(")\n");
   }
@@ -270,8 +279,8 @@ int permeability_tensor(const Scene& base, const RunOptions& opt) {
                               {"file", file},
                               {"body_force_magnitude_m_per_s2", g},
                               {"k_m2", rows(K)},
-                              {"k_darcy", rows(K / darcy)},
-                              {"k_millidarcy", rows(K / (1e-3 * darcy))},
+                              {"k_darcy", rows(K / darcy_m2)},
+                              {"k_millidarcy", rows(K / millidarcy_m2)},
                               {"symmetric_m2", rows(sym)},
                               {"principal", principal},
                               {"asymmetry", asymmetry},

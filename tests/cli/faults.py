@@ -242,8 +242,8 @@ def same_run(a, b, what):
     rows = len(open(os.path.join(a, "timeseries.csv")).read().splitlines()) - 1
     check(ts and res and snap_ok and rb["status"] == ra["status"],
           f"{what}: restarted = continuous ({'bit for bit' if tol == 0 else 'to 1e-12'}): time series ({rows} rows) "
-          f"{ts}, result.json {res}, {len(snaps)} snapshots {snap_ok}; k = {ra.get('permeability', {}).get('k_darcy_m2')}"
-          f" / {rb.get('permeability', {}).get('k_darcy_m2')}")
+          f"{ts}, result.json {res}, {len(snaps)} snapshots {snap_ok}; k = {ra.get('permeability', {}).get('k_m2')}"
+          f" / {rb.get('permeability', {}).get('k_m2')}")
 
 
 def interrupted_and_restarted(case, sets, name, stop=signal.SIGINT, after="checkpoint_000002.h5"):

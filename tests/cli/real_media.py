@@ -58,7 +58,7 @@ def march(scene, name, steps=150, extra=()):
          "--set", f"run.max_steps={steps}", "--set", "run.end_time=100", "--set", "output.sample_interval=1000"]
         + list(extra))
     r = json.load(open(os.path.join(out, "result.json")))
-    return r["permeability"]["k_darcy_m2"], r["particles"]["fluid"], r["particles"]["solid"]
+    return r["permeability"]["k_m2"], r["particles"]["fluid"], r["particles"]["solid"]
 
 
 def tensor(scene, name, extra=()):
@@ -340,7 +340,7 @@ def exact():
         out = os.path.join(WORK, "runs", f"channel{h}")
         run(["run", scene, "-o", out, "--overwrite", "-q", "--set", "run.solver=steady", "--set",
              "run.steady_tolerance=1e-4"])
-        k = json.load(open(os.path.join(out, "result.json")))["permeability"]["k_darcy_m2"]
+        k = json.load(open(os.path.join(out, "result.json")))["permeability"]["k_m2"]
         exact_k = (h * dx) ** 3 / (12 * H * dx)
         errors[h] = k / exact_k - 1
         print(f"channel of {h} rows: k = {k:.6e} m^2, exact h^3 / (12 H) = {exact_k:.6e} m^2, error {errors[h]:+.3%}")
@@ -401,7 +401,7 @@ def boundaries():
     dirname = os.path.join(WORK, "runs", "closed")
     run(["run", scene, "-o", dirname, "--overwrite", "-q", "--set", "run.solver=steady", "--set",
          "run.steady_tolerance=1e-4"])
-    k = json.load(open(os.path.join(dirname, "result.json")))["permeability"]["k_darcy_m2"]
+    k = json.load(open(os.path.join(dirname, "result.json")))["permeability"]["k_m2"]
     exact_k = (32e-4) ** 3 / (12 * 35e-4)
     print(f"closed sides: k = {k:.6e} m^2, channel h^3 / (12 H) = {exact_k:.6e} m^2, error {k / exact_k - 1:+.3%}")
     check(abs(k / exact_k - 1) < 5e-3, "closed sides: the channel's k within 0.5 %")
@@ -462,7 +462,7 @@ def packing():
         out = os.path.join(WORK, "runs", "pack" + porosity)
         p = run(["run", os.path.join(here, f"pack-3d-{porosity}.toml"), "-o", out, "--overwrite", "-q"])
         r = json.load(open(os.path.join(out, "result.json")))
-        k, kc = r["permeability"]["k_darcy_m2"], r["permeability"]["kozeny_carman_m2"]
+        k, kc = r["permeability"]["k_m2"], r["permeability"]["kozeny_carman_m2"]
         print(f"porosity {porosity}: k = {k:.4e} m^2, Kozeny-Carman {kc:.4e} m^2, k / k_KC = {k / kc:.3f}, "
               f"{r['wall_time_s']:.1f} s")
         check(0.5 < k / kc < KC_BAND, f"porosity {porosity}: k / k_KC = {k / kc:.2f} within (0.5, {KC_BAND})")

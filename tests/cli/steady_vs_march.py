@@ -30,7 +30,7 @@ tolerance = steady["scene"]["steady_tolerance"]
 solver = steady["steady_solver"]
 assert steady["status"] == "steady" and solver["converged"], steady["status"]
 assert solver["relative_residual"] < solver["residual_tolerance"], solver
-k_march, k_steady = march["permeability"]["k_darcy_m2"], steady["permeability"]["k_darcy_m2"]
+k_march, k_steady = march["permeability"]["k_m2"], steady["permeability"]["k_m2"]
 difference = k_steady / k_march - 1
 print(
     f"{steady['scene']['name']}: k steady {k_steady:.7g} m^2 ({solver['force_evaluations']} force evaluations, "

@@ -141,28 +141,53 @@ add_test(NAME ${POREPH_BACKEND}.cli.convergence_solvers
                  --per-diameter 6,8 --solvers march,steady --set run.end_time=0.3 -o ${RUNS}/convergence_solvers --overwrite)
 set_tests_properties(${POREPH_BACKEND}.cli.convergence_solvers PROPERTIES
                      PASS_REGULAR_EXPRESSION "\n +march +8 +772 .*\n +steady +8 +772 " FIXTURES_SETUP convergence_solvers)
-add_test(NAME ${POREPH_BACKEND}.cli.plot_convergence_solvers
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py convergence ${RUNS}/convergence_solvers)
-set_tests_properties(${POREPH_BACKEND}.cli.plot_convergence_solvers PROPERTIES FIXTURES_REQUIRED convergence_solvers
-                     PASS_REGULAR_EXPRESSION "convergence.png")
+# The plotting script on the workflows' output: each PNG is written and
+# shows data (tests/cli/png_check.py: coloured pixels, not an empty frame).
+set(PLOT /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py)
+set(PNG_CHECK /usr/bin/python3 ${CLI_DIR}/png_check.py)
+# A slice's colour bar alone has about 9000 coloured pixels: its image must
+# hold far more; sparse point plots (one fraction in --quick) far fewer.
+function(add_plot_test name fixture kind dir)
+  set(pixels 2000)
+  if(kind STREQUAL "slice")
+    set(pixels 50000)
+  endif()
+  add_test(NAME ${POREPH_BACKEND}.cli.plot_${name}
+           COMMAND sh -c "\"$0\" \"$1\" ${kind} ${dir} ${dir}/${name}.png && \"$0\" \"$2\" --min-pixels ${pixels} ${dir}/${name}.png"
+                   /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py ${CLI_DIR}/png_check.py)
+  set_tests_properties(${POREPH_BACKEND}.cli.plot_${name} PROPERTIES FIXTURES_REQUIRED ${fixture}
+                       PASS_REGULAR_EXPRESSION "${name}.png: [0-9]+x[0-9]+ px, [0-9]+ coloured")
+endfunction()
+add_plot_test(convergence_solvers convergence_solvers convergence ${RUNS}/convergence_solvers)
 set_tests_properties(${POREPH_BACKEND}.cli.darcy_fit PROPERTIES FIXTURES_SETUP darcy)
-# The plotting script on the workflows' output (PNG files written).
-foreach(kind convergence darcy)
-  add_test(NAME ${POREPH_BACKEND}.cli.plot_${kind}
-           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py ${kind} ${RUNS}/${kind})
-  set_tests_properties(${POREPH_BACKEND}.cli.plot_${kind} PROPERTIES FIXTURES_REQUIRED ${kind}
-                       PASS_REGULAR_EXPRESSION "${kind}.png")
-endforeach()
-add_test(NAME ${POREPH_BACKEND}.cli.plot_timeseries
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py timeseries ${RUNS}/smoke)
-set_tests_properties(${POREPH_BACKEND}.cli.plot_timeseries PROPERTIES FIXTURES_REQUIRED smoke_run
-                     PASS_REGULAR_EXPRESSION "timeseries.png")
-# The paper's figures, reduced: runs, plots and the PNG files.
+add_plot_test(convergence convergence convergence ${RUNS}/convergence)
+# Without an exact reference (a rectangular cell) the study says none and
+# n/a, never a 0 % error, and its plot shows k itself.
+add_test(NAME ${POREPH_BACKEND}.cli.convergence_no_reference
+         COMMAND ${POREPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --per-diameter 8,16
+                 --set "cell.size=[0.014,0.021]" --set run.end_time=0.01 -o ${RUNS}/convergence_no_reference --overwrite)
+set_tests_properties(${POREPH_BACKEND}.cli.convergence_no_reference PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\n +march +16 +[0-9]+ +[0-9]+ +[0-9.]+ +[0-9.e+-]+ +none +n/a +n/a\n"
+                     FIXTURES_SETUP convergence_no_reference)
+add_plot_test(convergence_no_reference convergence_no_reference convergence ${RUNS}/convergence_no_reference)
+add_plot_test(darcy darcy darcy ${RUNS}/darcy)
+add_plot_test(timeseries smoke_run timeseries ${RUNS}/smoke)
+add_plot_test(slice smoke_run slice ${RUNS}/smoke)
+add_plot_test(slice_3d snapshot_3d_run slice ${RUNS}/snapshot_3d)
+add_plot_test(timeseries_steady snapshot_3d_run timeseries ${RUNS}/snapshot_3d)
+# The paper's figures, reduced: runs, plots, and every PNG shows data.
 foreach(fig fig2b fig3b fig4 fig6 fig6-2d slice)
+  set(pixels 1000)
+  if(fig MATCHES "^fig6")
+    set(pixels 400)
+  elseif(fig STREQUAL "slice")
+    set(pixels 50000)
+  endif()
   add_test(NAME ${POREPH_BACKEND}.figures.${fig}
-           COMMAND env POREPH=${POREPH_EXE} FIGURES_OUT=${RUNS}/figures bash tools/figures.sh ${fig} --quick
+           COMMAND sh -c "env POREPH=$0 FIGURES_OUT=$1 bash tools/figures.sh ${fig} --quick && \"$2\" \"$3\" --min-pixels ${pixels} $1/${fig}/*.png"
+                   ${POREPH_EXE} ${RUNS}/figures /usr/bin/python3 ${CLI_DIR}/png_check.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${POREPH_BACKEND}.figures.${fig} PROPERTIES PASS_REGULAR_EXPRESSION "${fig}[^\n]*\\.png\n.*figures in")
+  set_tests_properties(${POREPH_BACKEND}.figures.${fig} PROPERTIES PASS_REGULAR_EXPRESSION "${fig}[^\n]*\\.png\n.*figures in.*\\.png: [0-9]+x[0-9]+ px")
 endforeach()
 add_test(NAME ${POREPH_BACKEND}.cli.steady_stop
          COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.end_time=1.0

@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Plots of poresph output (PNG, matplotlib), restylable from the CSV/JSON:
 
-  plot.py timeseries RUN_DIR [OUT.png]   velocities and kinetic energy against time (paper Fig. 3b)
+  plot.py timeseries RUN_DIR [OUT.png]   velocities and kinetic energy against time (paper Fig. 3b); the
+                                         steady solver's U_s and residual against iteration
   plot.py darcy DIR [OUT.png]            steady U_s against body force with the fit (paper Fig. 4)
-  plot.py convergence DIR [OUT.png]      error against run time, log-log
+  plot.py convergence DIR [OUT.png]      error against resolution (with order guides) and run time
   plot.py kinetic DIR [OUT.png]          steady kinetic energy against particle size (paper Fig. 2b)
   plot.py fractions OUT.png RUN_DIR...   k against solid fraction, SPH and exact (paper Fig. 6)
-  plot.py slice RUN_DIR [OUT.png]        velocity on the plane through the grain centre (paper Figs. 3a, 5)
+  plot.py slice RUN_DIR [OUT.png]        |u| and streamlines on the plane through the grain centre, from
+                                         the last snapshot's grid fields (paper Figs. 3a, 5)
 
 RUN_DIR is a `poresph run` output, DIR a `poresph permeability` or
 `poresph convergence` output. Run with Debian's /usr/bin/python3.
@@ -20,6 +22,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator, NullFormatter  # noqa: E402
 
 
 def rows(path):
@@ -27,18 +30,63 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
+def along_force(scene):
+    """The forcing axis (largest component) and its sign."""
+    force = scene["body_force_m_per_s2"]
+    axis = max(range(len(force)), key=lambda d: abs(force[d]))
+    return axis, (1.0 if force[axis] >= 0 else -1.0)
+
+
 def timeseries(run, out):
     data = rows(f"{run}/timeseries.csv")
-    t = [float(r["time_s"]) for r in data]
-    fig, (a, b) = plt.subplots(2, 1, sharex=True, figsize=(6, 6))
-    for key in data[0]:
-        if key.startswith(("superficial_u", "plane_")):
-            a.plot(t, [abs(float(r[key])) for r in data], label=key.replace("_m_per_s", "") + " [m/s]")
-    a.set_ylabel("|velocity| [m/s]")
-    a.legend(fontsize=8)
-    b.plot(t, [float(r["kinetic_energy_J"]) for r in data])
-    b.set_xlabel("time [s]")
-    b.set_ylabel("kinetic energy [J]")
+    info = json.load(open(f"{run}/result.json"))
+    scene = info["scene"]
+    axis, sign = along_force(scene)
+    c = "xyz"[axis]
+    if "iteration" in data[0]:  # the steady solver: its convergence
+        it = [int(r["iteration"]) for r in data]
+        fig, (a, b) = plt.subplots(2, 1, sharex=True, figsize=(6, 6))
+        # The steady solver's columns are along the body force already.
+        a.plot(it, [float(r["superficial_velocity_m_per_s"]) for r in data])
+        a.set_ylabel(f"superficial velocity $U_s$ [m/s]")
+        b.semilogy(it, [float(r["relative_residual"]) for r in data], label="relative residual")
+        b.semilogy(it, [float(r["error_estimate_m_per_s"]) / max(abs(float(r["superficial_velocity_m_per_s"])), 1e-300)
+                        for r in data], "--", label="estimated relative error of $U_s$")
+        # The stop: residual below its tolerance and the error below half the steady tolerance.
+        b.axhline(info["steady_solver"]["residual_tolerance"], color="C0", lw=0.8, ls=":", label="residual tolerance")
+        tolerance = scene["steady_tolerance"] if scene["steady_tolerance"] > 0 else 1e-3
+        b.axhline(0.5 * tolerance, color="C1", lw=0.8, ls=":", label="error target")
+        b.set_xlabel("iteration")
+        b.legend(fontsize=8)
+        a.set_title(f"{scene['name']}: steady solver, {info['status']}", fontsize=9)
+    else:
+        t = [float(r["time_s"]) for r in data]
+        names = {f"superficial_u{c}_m_per_s": "superficial $U_s$ (Darcy)", f"mean_u{c}_m_per_s": "interstitial mean",
+                 f"plane_centre_u{c}_m_per_s": "plane through the grain centre",
+                 f"plane_below_u{c}_m_per_s": "plane one spacing below the grain"}
+        fig, (a, b) = plt.subplots(2, 1, sharex=True, figsize=(6, 6))
+        for (key, label), style in zip(names.items(), ("-", "-", "--", ":")):
+            if key in data[0] and any(float(r[key]) != 0 for r in data):
+                a.plot(t, [sign * float(r[key]) for r in data], style, label=label)
+        fit = info.get("steady_fit")
+        if fit:
+            # The fit is of U_s along the body force.
+            a.axhline(fit["u_inf_m_per_s"], color="k", ls="-.", lw=0.8,
+                      label=f"extrapolated $U_\\infty$ = {fit['u_inf_m_per_s']:.4g} m/s")
+        if info["status"] == "steady":
+            for ax in (a, b):
+                ax.axvline(t[-1], color="gray", ls=":", lw=1)
+            a.annotate("steady-state stop", (t[-1], a.get_ylim()[0]), rotation=90, fontsize=7, ha="right", va="bottom")
+        a.set_ylabel(f"velocity along the body force [m/s]")
+        a.legend(fontsize=8)
+        b.plot(t, [float(r["kinetic_energy_J"]) for r in data], color="C3")
+        b.set_ylabel("kinetic energy [J/m]" if scene["dimension"] == 2 else "kinetic energy [J]")
+        b.set_xlabel("time [s]")
+        b.ticklabel_format(axis="x", style="sci", scilimits=(-2, 3))
+        b.xaxis.set_major_locator(MaxNLocator(6))
+        a.set_title(f"{scene['name']}: {info['status']} at t = {t[-1]:.4g} s", fontsize=9)
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(out, dpi=150)
 
@@ -62,21 +110,52 @@ def darcy(run, out):
 
 
 def convergence(run, out):
+    import math
+
     data = rows(f"{run}/convergence.csv")
-    fig, ax = plt.subplots(figsize=(5.5, 4))
     solvers = sorted({r.get("solver", "march") for r in data})
+    exact = any(not math.isnan(float(r["relative_error"])) for r in data)
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     for solver, colour in zip(solvers, ("C0", "C1")):
         mine = [r for r in data if r.get("solver", "march") == solver]
+        n = [float(r["per_diameter"]) for r in mine]
         wall = [float(r["wall_time_s"]) for r in mine]
+        if not exact:  # no exact reference: k itself against resolution
+            a.semilogx(n, [float(r["k_m2"]) for r in mine], "o-", color=colour, label=solver)
+            b.loglog(wall, [float(r["k_m2"]) for r in mine], "o-", color=colour, label=solver)
+            continue
         for key, style, grain in (("relative_error", "o-", "nominal grain"),
                                   ("relative_error_discrete", "s--", "discretised grain")):
-            ax.loglog(wall, [max(abs(float(r[key])), 1e-5) for r in mine], style, color=colour,
-                      label=f"{solver}, {grain}")
-        for r, w in zip(mine, wall):
-            ax.annotate(f"D/dx={r['per_diameter']}", (w, max(abs(float(r["relative_error"])), 1e-5)), fontsize=7)
-    ax.set_xlabel("run time [s]")
-    ax.set_ylabel("|relative error of k|")
-    ax.legend(fontsize=7)
+            err = [abs(float(r[key])) for r in mine]
+            keep = [i for i, e in enumerate(err) if not math.isnan(e) and e > 0]
+            if not keep:
+                continue
+            for ax, x in ((a, n), (b, wall)):
+                ax.loglog([x[i] for i in keep], [err[i] for i in keep], style, color=colour, label=f"{solver}, {grain}")
+    if exact:
+        # Order-of-accuracy guides through the coarsest nominal point.
+        first = [(float(r["per_diameter"]), abs(float(r["relative_error"]))) for r in data
+                 if not math.isnan(float(r["relative_error"])) and float(r["relative_error"]) != 0]
+        if first:
+            n0, e0 = min(first)
+            n1 = max(float(r["per_diameter"]) for r in data)
+            for order, ls in ((1, ":"), (2, "-.")):
+                a.loglog([n0, n1], [e0, e0 * (n0 / n1) ** order], ls, color="gray", lw=0.8,
+                         label=f"order {order}")
+        a.set_ylabel("|relative error of k|")
+        b.set_ylabel("|relative error of k|")
+    else:
+        a.set_ylabel("k [m$^2$] (no exact reference)")
+        b.set_ylabel("k [m$^2$] (no exact reference)")
+    ticks = sorted({float(r["per_diameter"]) for r in data})
+    a.set_xticks(ticks)
+    a.set_xticklabels([f"{t:g}" for t in ticks])
+    a.xaxis.set_minor_formatter(NullFormatter())
+    a.set_xlabel("particles per grain diameter D/dx")
+    b.set_xlabel("run time [s]")
+    for ax in (a, b):
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out, dpi=150)
 
@@ -125,27 +204,45 @@ def slice(run, out):
     if not snaps:
         sys.exit(f"{run}: no snapshot_*.h5 (set output.snapshot_interval)")
     f = h5py.File(snaps[-1], "r")
-    x, v, fluid = f["position"][:], f["velocity"][:], f["type"][:].ravel() == 0
-    dim, dx = scene["dimension"], scene["spacing_m"]
-    force = np.array(scene["body_force_m_per_s2"][:3] + [0.0] * (3 - len(scene["body_force_m_per_s2"])))
-    axis = int(np.argmax(abs(force)))
-    centre = scene["solids"][0]["centre_m"] if scene["solids"] else [0.5 * L for L in scene["cell_size_m"]]
-    # In 3D, the plane normal to the first axis other than the flow's, through the grain centre.
-    keep = fluid.copy()
-    shown = [d for d in range(dim) if d != axis][:1] + [axis]
-    if dim == 3:
+    if "grid" not in f:
+        sys.exit(f"{snaps[-1]}: no grid fields (set output.grid_fields = true)")
+    dim, dx = scene["dimension"], f["grid"].attrs["spacing_m"]
+    v = f["grid/velocity"][...]  # (z,) y, x, 3
+    fluid = f["grid/fluid"][...] == 1
+    axis, sign = along_force(scene)
+    grains = [s for s in scene["solids"] if s.get("grain")]
+    centre = grains[0]["centre_m"] if grains else [0.5 * L for L in scene["cell_size_m"]] + [0.0]
+    if dim == 3:  # the plane through the grain centre containing the flow and the next axis
         normal = [d for d in range(3) if d != axis][1]
-        keep &= abs(x[:, normal] - centre[normal]) < 0.5 * dx
-    u = v[keep, axis] * np.sign(force[axis])
-    fig, ax = plt.subplots(figsize=(5, 4.5))
-    sc = ax.scatter(1e3 * x[keep, shown[0]], 1e3 * x[keep, shown[1]], c=u, s=max(4.0, 4e4 / max(keep.sum(), 1)),
-                    marker="s", cmap="viridis")
-    fig.colorbar(sc, label="velocity along the body force [m/s]")
-    ax.set_aspect("equal")
+        k = min(int(centre[normal] / dx), v.shape[2 - normal] - 1)
+        v, fluid = np.take(v, k, axis=2 - normal), np.take(fluid, k, axis=2 - normal)
+        shown = [d for d in range(3) if d != normal]  # array axes: (shown[1], shown[0])
+    else:
+        shown = [0, 1]
+    u, w = v[..., shown[0]], v[..., shown[1]]
+    speed = np.ma.masked_where(~fluid, np.hypot(u, w))
+    n1, n0 = speed.shape
+    extent = [0, 1e3 * n0 * dx, 0, 1e3 * n1 * dx]
+    fig, ax = plt.subplots(figsize=(5.5, 4.8))
+    cmap = plt.get_cmap("viridis").copy()
+    cmap.set_bad("0.75")  # solid
+    im = ax.imshow(speed, origin="lower", extent=extent, cmap=cmap, interpolation="nearest")
+    fig.colorbar(im, label="|u| in the plane [m/s]", shrink=0.85)
+    X, Y = np.meshgrid(1e3 * (np.arange(n0) + 0.5) * dx, 1e3 * (np.arange(n1) + 0.5) * dx)
+    ax.streamplot(X, Y, np.where(fluid, u, np.nan), np.where(fluid, w, np.nan), color="w", linewidth=0.6,
+                  density=1.0, arrowsize=0.7)
+    # The forcing direction, drawn in the corner.
+    arrow = [0.0, 0.0]
+    arrow[shown.index(axis)] = 0.12 * sign * extent[1 if axis == shown[0] else 3]
+    x0, y0 = 0.08 * extent[1], 0.5 * extent[3] - 0.5 * arrow[1]
+    ax.annotate("", (x0 + arrow[0], y0 + arrow[1]), (x0, y0), arrowprops=dict(arrowstyle="-|>", color="C3", lw=2))
+    ax.annotate("body force", (x0, y0), color="C3", fontsize=8, xytext=(4, 4), textcoords="offset points")
     axes = "xyz"
     ax.set_xlabel(f"{axes[shown[0]]} [mm]")
     ax.set_ylabel(f"{axes[shown[1]]} [mm]")
-    ax.set_title(f"t = {f.attrs['time']:.3g} s", fontsize=9)
+    where = "" if dim == 2 else f", plane {axes[normal]} = {1e3 * (k + 0.5) * dx:.3g} mm"
+    when = "steady state (steady solver)" if scene["solver"] == "steady" else f"t = {f.attrs['time']:.3g} s"
+    ax.set_title(f"{scene['name']}: {when}{where}", fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=150)
 

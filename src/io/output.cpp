@@ -267,6 +267,8 @@ std::string SnapshotSeries::particle_grid(const Entry& e) const {
     << grid_constant("spacing_m", meta_.spacing) << grid_constant("smoothing_length_m", meta_.smoothing_length)
     << grid_constant("kernel_support_m", meta_.support)
     << grid_constant(meta_.dimension == 2 ? "particle_mass_kg_per_m" : "particle_mass_kg", meta_.particle_mass)
+    << grid_constant(meta_.dimension == 2 ? "particle_volume_m2" : "particle_volume_m3",
+                     std::pow(meta_.spacing, meta_.dimension))
     << "    <Information Name=\"type\" Value=\"0 fluid, 1 solid (grain or wall particle)\"/>\n"
     << "    <Information Name=\"kernel\" Value=\"" << meta_.kernel << "\"/>\n"
     << "   </Grid>\n";

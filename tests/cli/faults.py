@@ -18,6 +18,7 @@ import sys
 import time
 
 import h5py
+import numpy as np
 
 EXE, WORK, TEST = sys.argv[1], sys.argv[2], sys.argv[3]
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -236,9 +237,13 @@ def same_run(a, b, what):
     snap_ok = snaps == sorted(os.path.basename(f) for f in glob.glob(os.path.join(b, "snapshot_*.h5")))
     for name in snaps if snap_ok else []:
         with h5py.File(os.path.join(a, name)) as fa, h5py.File(os.path.join(b, name)) as fb:
-            for k in fa:
+            sets = []
+            fa.visititems(lambda k, item: sets.append(k) if isinstance(item, h5py.Dataset) else None)
+            for k in sets:
                 x, y = fa[k][...], fb[k][...]
-                snap_ok = snap_ok and x.shape == y.shape and (abs(x - y) <= tol * abs(x).max()).all()
+                same = np.isnan(x) == np.isnan(y) if x.dtype.kind == "f" else np.ones(x.shape, bool)
+                x, y = np.nan_to_num(x), np.nan_to_num(y)
+                snap_ok = snap_ok and x.shape == y.shape and same.all() and (abs(x - y) <= tol * abs(x).max()).all()
     rows = len(open(os.path.join(a, "timeseries.csv")).read().splitlines()) - 1
     check(ts and res and snap_ok and rb["status"] == ra["status"],
           f"{what}: restarted = continuous ({'bit for bit' if tol == 0 else 'to 1e-12'}): time series ({rows} rows) "

@@ -102,7 +102,7 @@ TEST(TaylorGreen, DecayRate2D) {
 
 // The paper's Cleary form: anisotropic on a lattice at h = 1.3 dx, whichever
 // constant is used; accurate with xi = d + 2 once the kernel spans more
-// particles (h = 2 dx). The printed errors are the README's numbers.
+// particles (h = 2 dx). The printed errors are docs/validation.md's numbers.
 TEST(TaylorGreen, ClearyForm2D) {
   EXPECT_GT(std::abs(taylor_green_error("cleary, xi = 4", ViscosityForm::Cleary, 1.3, 4.0)), 0.05);
   EXPECT_GT(std::abs(taylor_green_error("cleary, lattice constant", ViscosityForm::Cleary, 1.3, 0.0)), 0.05);

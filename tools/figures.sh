@@ -9,7 +9,7 @@
 #     slice  velocity on the plane through the grain centre (Figs. 3a and 5)
 # Output: runs/figures/FIGURE/, or $FIGURES_OUT/FIGURE/ (the PNG files and the
 # CSV/JSON they are made from); $POREPH names the executable. --quick runs a reduced version (coarse, short: what CI runs); without
-# it, the resolutions of the README's tables (about 10 minutes a point on 2 cores).
+# it, the resolutions of docs/validation.md's tables (about 10 minutes a point on 2 cores).
 set -euo pipefail
 fig=${1:?usage: tools/figures.sh fig2b|fig3b|fig4|fig6|fig6-2d|slice [--quick]}
 quick=${2:-}

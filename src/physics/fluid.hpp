@@ -25,7 +25,7 @@ struct TaitEOS {
 //  Cleary (paper eq 6): m_b xi 4 mu_a mu_b / (rho_a rho_b (mu_a + mu_b))
 //                       (v_ab . r_ab) / (r_ab^2 + eta^2) grad_a W_ab.
 //    Its continuum limit is xi / (d + 2) (mu / rho) [lap v + 2 grad div v]
-//    (README.md, "Method"), so xi = d + 2 gives the viscous Laplacian.
+//    (docs/method.md), so xi = d + 2 gives the viscous Laplacian.
 //  Morris (1997): m_b (mu_a + mu_b) / (rho_a rho_b) v_ab r_ab . grad_a W_ab / (r_ab^2 + eta^2).
 // With one fluid mu_a = mu_b = mu, so no per-pair viscosity average is formed.
 template <int D>

@@ -76,7 +76,7 @@ struct Scene {
   // dt = min(cfl h/(c+|v|max), visc_number h^2/nu, force_number sqrt(h/|a|max),
   //          damping_number (nu h^2/c^4)^(1/3));
   // visc_number 0 selects 0.0625 (Morris) or 0.0625/3 (Cleary). Each factor
-  // is at most half of its measured limit (README "Stability").
+  // is at most half of its measured limit (docs/stability.md).
   double cfl = 0.2, visc_number = 0.0, force_number = 0.03, damping_number = 0.7;
   double density_bound = 0.05;  // stop when max |rho/rho0 - 1| exceeds it
   double skin_ratio = 0.1;      // neighbour skin / support radius

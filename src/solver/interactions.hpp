@@ -56,7 +56,7 @@ struct FieldSet {
 // V_i c_ij = -V_j c_ji, so on equal volumes they neither make nor destroy
 // kinetic or acoustic energy (test Conservation.EulerianConvectionIsSkew); the
 // form -sum_j V_j (u_i . grad_i W_ij) (u_j - u_i) did, and at Re ~ 100 that
-// ran away (README "Eulerian option"). Both tend to -(u.grad) f as h -> 0
+// ran away (docs/method.md). Both tend to -(u.grad) f as h -> 0
 // when div u = 0.
 template <int D, class Kernel, class Mem, class Neighbors, bool WithSolids, int K = 1>
 struct DensityMomentum {
@@ -132,7 +132,7 @@ struct DensityMomentum {
 // The extrapolated pressure p_w = sum_k W_wk p_k / sum_k W_wk does work on the
 // fluid's discrete flux into the dummy, Q_w = sum_k m (v_k - v_wall) . grad_k
 // W_kw, and no density stored that energy: at low viscosity this drove an
-// acoustic mode (177 /s, README "Stability"). Handing Q_w back, with the
+// acoustic mode (177 /s, docs/stability.md). Handing Q_w back, with the
 // pressure's weights, to the fluid that sets p_w, drho_k += W_wk Q_w / sum_k
 // W_wk, makes the linearised fluid-dummy coupling conserve energy. Q_w -> 0
 // in the continuum limit (no flux through a wall). drho(w) keeps Q_w / sum W.

@@ -59,7 +59,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
   const double h = model_.kernel.h;
   const double eta2 = scene.eta2_ratio * h * h;
   // Viscous constant: xi for the Cleary form, a unit factor for Morris. By
-  // default it is calibrated on the particle lattice (README.md, "Method") so that a
+  // default it is calibrated on the particle lattice (docs/method.md) so that a
   // shear flow u_x(y) feels exactly mu u'' on the initial lattice; the
   // continuum values are xi = d + 2 and 1.
   const double visc_factor =

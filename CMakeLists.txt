@@ -12,11 +12,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-set(POREPH_BACKEND "OpenMP" CACHE STRING "Kokkos execution space poresph runs on: Serial, OpenMP, Cuda or Default")
-set_property(CACHE POREPH_BACKEND PROPERTY STRINGS Serial OpenMP Cuda Default)
-option(POREPH_PROVIDE_KOKKOS "Build Kokkos 3.4.01 (Serial+OpenMP) from Debian's trilinos source when no Kokkos is found" ON)
-option(POREPH_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(POREPH_BUILD_PERF "Build the Google Benchmark harness" ON)
+set(PORESPH_BACKEND "OpenMP" CACHE STRING "Kokkos execution space poresph runs on: Serial, OpenMP, Cuda or Default")
+set_property(CACHE PORESPH_BACKEND PROPERTY STRINGS Serial OpenMP Cuda Default)
+option(PORESPH_PROVIDE_KOKKOS "Build Kokkos 3.4.01 (Serial+OpenMP) from Debian's trilinos source when no Kokkos is found" ON)
+option(PORESPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PORESPH_BUILD_PERF "Build the Google Benchmark harness" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PoresphKokkos)
@@ -26,14 +26,25 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(TIFF REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
-if(POREPH_BUILD_TESTS)
+
+# The installed package: find_package(poresph) gives poresph::poresph (the
+# library, its headers under include/poresph/, Kokkos and the rest found).
+include(CMakePackageConfigHelpers)
+install(EXPORT poresphTargets NAMESPACE poresph:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/poresph)
+configure_package_config_file(cmake/poresphConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/poresphConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/poresph)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/poresphConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/poresphConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/poresphConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/poresph)
+if(PORESPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(POREPH_BUILD_PERF)
+if(PORESPH_BUILD_PERF)
   add_subdirectory(perf)
 endif()

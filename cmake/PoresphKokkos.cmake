@@ -1,8 +1,8 @@
-# Finds Kokkos with the backend named by POREPH_BACKEND.
+# Finds Kokkos with the backend named by PORESPH_BACKEND.
 # A user's own Kokkos (Kokkos_ROOT / Kokkos_DIR / CMAKE_PREFIX_PATH) is used as
 # is; when none is found, cmake/provide-kokkos.sh builds Kokkos 3.4.01 with
 # Serial+OpenMP once per machine into a cache prefix and that one is used.
-string(TOUPPER "${POREPH_BACKEND}" _poresph_backend)
+string(TOUPPER "${PORESPH_BACKEND}" _poresph_backend)
 
 # No version in find_package: Kokkos 3.x and some 4.x releases install a
 # SameMajorVersion version file, which would reject a 4.x/5.x install against a
@@ -10,11 +10,11 @@ string(TOUPPER "${POREPH_BACKEND}" _poresph_backend)
 # checked below instead.
 find_package(Kokkos QUIET)
 if(NOT Kokkos_FOUND)
-  if(NOT POREPH_PROVIDE_KOKKOS)
-    message(FATAL_ERROR "poresph: no Kokkos found; set Kokkos_ROOT to a Kokkos install or enable POREPH_PROVIDE_KOKKOS")
+  if(NOT PORESPH_PROVIDE_KOKKOS)
+    message(FATAL_ERROR "poresph: no Kokkos found; set Kokkos_ROOT to a Kokkos install or enable PORESPH_PROVIDE_KOKKOS")
   endif()
   if(NOT _poresph_backend MATCHES "^(SERIAL|OPENMP|DEFAULT)$")
-    message(FATAL_ERROR "poresph: backend ${POREPH_BACKEND} needs a Kokkos built for it: set Kokkos_ROOT")
+    message(FATAL_ERROR "poresph: backend ${PORESPH_BACKEND} needs a Kokkos built for it: set Kokkos_ROOT")
   endif()
   message(STATUS "poresph: no Kokkos found, providing Kokkos 3.4.01 (Serial+OpenMP) via cmake/provide-kokkos.sh")
   execute_process(COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/provide-kokkos.sh
@@ -30,7 +30,7 @@ if(Kokkos_VERSION VERSION_LESS 3.4)
 endif()
 
 if(NOT _poresph_backend STREQUAL "DEFAULT" AND NOT Kokkos_ENABLE_${_poresph_backend})
-  message(FATAL_ERROR "poresph: the Kokkos at ${Kokkos_DIR} has devices '${Kokkos_DEVICES}' but POREPH_BACKEND=${POREPH_BACKEND}; "
+  message(FATAL_ERROR "poresph: the Kokkos at ${Kokkos_DIR} has devices '${Kokkos_DEVICES}' but PORESPH_BACKEND=${PORESPH_BACKEND}; "
                       "point Kokkos_ROOT at a Kokkos with that backend, or pick another backend")
 endif()
-message(STATUS "poresph: Kokkos ${Kokkos_VERSION} at ${Kokkos_DIR}, devices ${Kokkos_DEVICES}, backend ${POREPH_BACKEND}")
+message(STATUS "poresph: Kokkos ${Kokkos_VERSION} at ${Kokkos_DIR}, devices ${Kokkos_DEVICES}, backend ${PORESPH_BACKEND}")

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(cmake g++ make libeigen3-dev libhdf5-dev libtomlplusplus-dev
-  libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev
+  libcli11-dev libgtest-dev libbenchmark-dev
   libtiff-dev nlohmann-json3-dev
   python3-h5py python3-matplotlib python3-numpy python3-tifffile python3-paraview)
 

@@ -5,7 +5,7 @@
 # per-machine cache prefix, once. Installs what is missing.
 #   usage: cmake/provide-kokkos-cuda.sh [PREFIX]   (prints PREFIX on success)
 set -euo pipefail
-prefix=${1:-${POREPH_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/poresph}/kokkos-3.4.01-cuda-sm80-sm90}
+prefix=${1:-${PORESPH_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/poresph}/kokkos-3.4.01-cuda-sm80-sm90}
 if [ -f "$prefix/.complete" ]; then echo "$prefix"; exit 0; fi
 sudo=""
 [ "$(id -u)" -ne 0 ] && sudo="sudo"

@@ -6,7 +6,7 @@
 # is Serial-only, so it cannot give the OpenMP backend.
 set -euo pipefail
 
-prefix=${1:-${POREPH_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/poresph}/kokkos-3.4.01-serial-openmp}
+prefix=${1:-${PORESPH_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/poresph}/kokkos-3.4.01-serial-openmp}
 if [ -f "$prefix/.complete" ]; then echo "$prefix"; exit 0; fi
 
 work=$(mktemp -d)

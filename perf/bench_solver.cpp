@@ -32,7 +32,7 @@ Scene bench_scene(int dim, int n, bool range, bool reorder, bool cells, bool gra
   s.traversal = range ? Traversal::Range : Traversal::Team;
   s.reorder = reorder;
   s.neighbors = cells ? NeighborSearch::Cells : NeighborSearch::Verlet;
-  s.t_end = 1.0;
+  s.end_time = 1.0;
   return s;
 }
 

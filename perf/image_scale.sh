@@ -2,7 +2,7 @@
 # Images at scale: a random sphere pack written as an N^3 raw image (spheres
 # of 12 +- 3 voxels, overlapping, porosity about 0.3), then `poresph check` (set-up,
 # particles, memory estimate) and a short marching run (wall time per step,
-# peak memory). Usage: perf/image_scale.sh POREPH_EXE [N ...] (default 128 256).
+# peak memory). Usage: perf/image_scale.sh PORESPH_EXE [N ...] (default 128 256).
 # Run nothing else meanwhile: two jobs on two cores distort the timings.
 set -euo pipefail
 exe=$(realpath "$1"); shift

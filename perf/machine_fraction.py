@@ -5,7 +5,7 @@ with the triad (memory bandwidth) and FMA (flop rate) benchmarks in one
 invocation, and prints the kernel's flop rate and estimated DRAM traffic as
 fractions of the two (cost model in perf/bench_solver.cpp).
 
-  usage: perf/machine_fraction.py [POREPH_BENCH]   (from the repository root)
+  usage: perf/machine_fraction.py [PORESPH_BENCH]   (from the repository root)
 """
 import json
 import os

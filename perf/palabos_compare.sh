@@ -6,7 +6,7 @@
 # cubic array at solid fractions 0.2 and 0.5236. Prints the time each takes
 # to come and stay within 2 % and 1 % of the exact k (Sangani & Acrivos /
 # Zick & Homsy, from poresph's reference tables), and its final error.
-#   usage: perf/palabos_compare.sh [POREPH] [OUT]
+#   usage: perf/palabos_compare.sh [PORESPH] [OUT]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${1:-build/openmp/src/poresph} out=${2:-runs/palabos-compare}

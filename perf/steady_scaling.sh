@@ -4,7 +4,7 @@
 # 0.5236 at 16/24/32/48 particles per diameter, and at 0.393 at 10/20/30/40
 # (its cell holds whole spacings only there), default tolerances. Run alone
 # on the machine (timings).
-#   usage: perf/steady_scaling.sh [POREPH] [OUT]
+#   usage: perf/steady_scaling.sh [PORESPH] [OUT]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${1:-build/openmp/src/poresph} out=${2:-runs/steady-scaling}

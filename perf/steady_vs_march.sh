@@ -3,7 +3,7 @@
 # the case's 0.2 % steady tolerance), side by side in one invocation, on the
 # cases of issue 16: 3D simple cubic at 0.155 (24 per diameter), 0.393 (30),
 # 0.5236 (32) and the 2D square array at 0.5 (64). Run alone on the machine.
-#   usage: perf/steady_vs_march.sh [POREPH] [OUT] [--steady-only]
+#   usage: perf/steady_vs_march.sh [PORESPH] [OUT] [--steady-only]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${1:-build/openmp/src/poresph} out=${2:-runs/steady-vs-march} only=${3:-}

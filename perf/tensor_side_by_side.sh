@@ -5,7 +5,7 @@
 # rates), the BCC case and the 300-sphere packing at porosity 0.4. Wall
 # times of the whole command, each pair in one invocation. Run alone on the
 # machine (timings).
-#   usage: perf/tensor_side_by_side.sh [POREPH] [OUT]
+#   usage: perf/tensor_side_by_side.sh [PORESPH] [OUT]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${1:-build/openmp/src/poresph} out=${2:-runs/tensor-side-by-side}

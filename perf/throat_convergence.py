@@ -4,7 +4,7 @@
 cubic array of spheres (Zick & Homsy 1982), at several resolutions, with
 each wall surface model, by the steady solver.
 
-usage: throat_convergence.py POREPH [--dim 2] [--fractions 0.6,0.7]
+usage: throat_convergence.py PORESPH [--dim 2] [--fractions 0.6,0.7]
                                     [--per-diameter 32,48,64,96,128]
                                     [--surfaces lattice,exact] [--work DIR]
                                     [--max-error PERCENT]

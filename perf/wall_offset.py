@@ -2,7 +2,7 @@
 """Plane Poiseuille flow with its walls at offsets to the particle lattice,
 against the exact solution: the no-slip position of each wall model.
 
-usage: wall_offset.py POREPH [--spacings 8,16,32] [--offsets 0,0.25,0.37,0.5]
+usage: wall_offset.py PORESPH [--spacings 8,16,32] [--offsets 0,0.25,0.37,0.5]
                              [--surfaces lattice,exact] [--work DIR]
                              [--max-rms PERCENT] [--min-order P]
 

@@ -1,4 +1,4 @@
-string(TOUPPER "${POREPH_BACKEND}" _backend)
+string(TOUPPER "${PORESPH_BACKEND}" _backend)
 
 add_library(poresph_lib
   analysis/references.cpp
@@ -14,12 +14,17 @@ add_library(poresph_lib
 )
 add_library(poresph::poresph ALIAS poresph_lib)
 set_target_properties(poresph_lib PROPERTIES OUTPUT_NAME poresph)
-target_include_directories(poresph_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(poresph_lib PROPERTIES EXPORT_NAME poresph)
+# Installed, a user includes <poresph/core/config.hpp>; the headers' own
+# includes ("core/...") resolve through include/poresph.
+target_include_directories(poresph_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/poresph>)
 # The version as numbers: a quoted string define does not survive nvcc_wrapper.
-target_compile_definitions(poresph_lib PUBLIC POREPH_BACKEND_${_backend} POREPH_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
-                                              POREPH_VERSION_MINOR=${PROJECT_VERSION_MINOR}
-                                              POREPH_VERSION_PATCH=${PROJECT_VERSION_PATCH})
-target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus HDF5::HDF5 TIFF::TIFF)
+target_compile_definitions(poresph_lib PUBLIC PORESPH_BACKEND_${_backend} PORESPH_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
+                                              PORESPH_VERSION_MINOR=${PROJECT_VERSION_MINOR}
+                                              PORESPH_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus HDF5::HDF5 TIFF::TIFF)
 target_compile_options(poresph_lib PRIVATE -Wall -Wextra)
 
 add_executable(poresph app/main.cpp app/run.cpp app/workflows.cpp)
@@ -33,3 +38,8 @@ if(_backend STREQUAL "CUDA")
                               geometry/grains.cpp geometry/image.cpp geometry/pore_grid.cpp app/workflows.cpp
                               PROPERTIES COMPILE_OPTIONS --host-only)
 endif()
+
+install(TARGETS poresph_lib EXPORT poresphTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS poresph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY analysis core geometry io neighbors physics scene solver
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/poresph FILES_MATCHING PATTERN "*.hpp")

@@ -22,27 +22,27 @@ target_compile_options(poresph_tests PRIVATE -Wall -Wextra)
 # 10 minutes under the debug preset: optimise that file (sanitizers stay on).
 set_source_files_properties(test_modes.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")
 # Discovery runs the binary: at test time (PRE_TEST), so a CUDA build compiles on a machine without a GPU.
-gtest_discover_tests(poresph_tests TEST_PREFIX "${POREPH_BACKEND}." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(poresph_tests TEST_PREFIX "${PORESPH_BACKEND}." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 # Regression tests of the real executable (CabanaPD style): the smoke case,
 # output read back by h5py, and bad input rejected with one line and exit 2.
-set(POREPH_EXE $<TARGET_FILE:poresph>)
+set(PORESPH_EXE $<TARGET_FILE:poresph>)
 set(CLI_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set(RUNS ${CMAKE_CURRENT_BINARY_DIR}/runs)
-add_test(NAME ${POREPH_BACKEND}.cli.smoke
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke --overwrite --quiet
+add_test(NAME ${PORESPH_BACKEND}.cli.smoke
+         COMMAND ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke --overwrite --quiet
                  --set output.plane_velocities=true)
-set_tests_properties(${POREPH_BACKEND}.cli.smoke PROPERTIES FIXTURES_SETUP smoke_run
+set_tests_properties(${PORESPH_BACKEND}.cli.smoke PROPERTIES FIXTURES_SETUP smoke_run
                      PASS_REGULAR_EXPRESSION "completed.*")
-add_test(NAME ${POREPH_BACKEND}.cli.readback COMMAND /usr/bin/python3 ${CLI_DIR}/check_output.py ${RUNS}/smoke)
-set_tests_properties(${POREPH_BACKEND}.cli.readback PROPERTIES FIXTURES_REQUIRED smoke_run)
+add_test(NAME ${PORESPH_BACKEND}.cli.readback COMMAND /usr/bin/python3 ${CLI_DIR}/check_output.py ${RUNS}/smoke)
+set_tests_properties(${PORESPH_BACKEND}.cli.readback PROPERTIES FIXTURES_REQUIRED smoke_run)
 # The same with fixed particles, where the grid fields are the particles' own.
-add_test(NAME ${POREPH_BACKEND}.cli.smoke_fixed
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke_fixed --overwrite --quiet
+add_test(NAME ${PORESPH_BACKEND}.cli.smoke_fixed
+         COMMAND ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke_fixed --overwrite --quiet
                  --set numerics.particles=fixed)
-set_tests_properties(${POREPH_BACKEND}.cli.smoke_fixed PROPERTIES FIXTURES_SETUP smoke_fixed_run)
-add_test(NAME ${POREPH_BACKEND}.cli.readback_fixed COMMAND /usr/bin/python3 ${CLI_DIR}/check_output.py ${RUNS}/smoke_fixed)
-set_tests_properties(${POREPH_BACKEND}.cli.readback_fixed PROPERTIES FIXTURES_REQUIRED smoke_fixed_run)
+set_tests_properties(${PORESPH_BACKEND}.cli.smoke_fixed PROPERTIES FIXTURES_SETUP smoke_fixed_run)
+add_test(NAME ${PORESPH_BACKEND}.cli.readback_fixed COMMAND /usr/bin/python3 ${CLI_DIR}/check_output.py ${RUNS}/smoke_fixed)
+set_tests_properties(${PORESPH_BACKEND}.cli.readback_fixed PROPERTIES FIXTURES_REQUIRED smoke_fixed_run)
 # ParaView's pvpython (Debian python3-paraview, headless) opens the XDMF
 # output with its default reader: cells, arrays against h5py, Threshold on
 # the fluid, the grid fields as an image, a slice through them.
@@ -52,49 +52,49 @@ if(PVPYTHON)
 else()
   set(PARAVIEW_CHECK sh -c "echo 'pvpython not found: install python3-paraview (cmake/install-deps.sh)'; exit 1" --)
 endif()
-add_test(NAME ${POREPH_BACKEND}.cli.paraview COMMAND ${PARAVIEW_CHECK} ${RUNS}/smoke)
-set_tests_properties(${POREPH_BACKEND}.cli.paraview PROPERTIES FIXTURES_REQUIRED smoke_run)
-add_test(NAME ${POREPH_BACKEND}.cli.paraview_fixed COMMAND ${PARAVIEW_CHECK} ${RUNS}/smoke_fixed)
-set_tests_properties(${POREPH_BACKEND}.cli.paraview_fixed PROPERTIES FIXTURES_REQUIRED smoke_fixed_run)
-add_test(NAME ${POREPH_BACKEND}.cli.snapshot_3d
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/sphere-3d-c0.393.toml -o ${RUNS}/snapshot_3d --overwrite
+add_test(NAME ${PORESPH_BACKEND}.cli.paraview COMMAND ${PARAVIEW_CHECK} ${RUNS}/smoke)
+set_tests_properties(${PORESPH_BACKEND}.cli.paraview PROPERTIES FIXTURES_REQUIRED smoke_run)
+add_test(NAME ${PORESPH_BACKEND}.cli.paraview_fixed COMMAND ${PARAVIEW_CHECK} ${RUNS}/smoke_fixed)
+set_tests_properties(${PORESPH_BACKEND}.cli.paraview_fixed PROPERTIES FIXTURES_REQUIRED smoke_fixed_run)
+add_test(NAME ${PORESPH_BACKEND}.cli.snapshot_3d
+         COMMAND ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/sphere-3d-c0.393.toml -o ${RUNS}/snapshot_3d --overwrite
                  --quiet --set resolution.per_diameter=10 --set output.snapshot_interval=1)
-set_tests_properties(${POREPH_BACKEND}.cli.snapshot_3d PROPERTIES FIXTURES_SETUP snapshot_3d_run)
-add_test(NAME ${POREPH_BACKEND}.cli.paraview_3d COMMAND ${PARAVIEW_CHECK} ${RUNS}/snapshot_3d)
-set_tests_properties(${POREPH_BACKEND}.cli.paraview_3d PROPERTIES FIXTURES_REQUIRED snapshot_3d_run)
+set_tests_properties(${PORESPH_BACKEND}.cli.snapshot_3d PROPERTIES FIXTURES_SETUP snapshot_3d_run)
+add_test(NAME ${PORESPH_BACKEND}.cli.paraview_3d COMMAND ${PARAVIEW_CHECK} ${RUNS}/snapshot_3d)
+set_tests_properties(${PORESPH_BACKEND}.cli.paraview_3d PROPERTIES FIXTURES_REQUIRED snapshot_3d_run)
 # A batch job (stderr not a terminal) gets plain progress lines, and each
 # step's dt names the limit that bound it (not the clip to a sample time).
-add_test(NAME ${POREPH_BACKEND}.cli.batch_progress
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/batch_progress --overwrite
+add_test(NAME ${PORESPH_BACKEND}.cli.batch_progress
+         COMMAND ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/batch_progress --overwrite
                  --progress-interval 0.01)
-set_tests_properties(${POREPH_BACKEND}.cli.batch_progress PROPERTIES
+set_tests_properties(${PORESPH_BACKEND}.cli.batch_progress PROPERTIES
                      PASS_REGULAR_EXPRESSION "\nporesph: +[0-9.]+% step [0-9]+ t=[^\n]* \\((acoustic|viscous|force)\\) U_s=[^\n]*\nporesph: +[0-9.]+% step")
 # Units and regime: k in m^2, darcy and mD, k / d^2, Re and Ma with their
 # definitions; a medium without an exact solution says so (no 0 % error).
-add_test(NAME ${POREPH_BACKEND}.cli.units_regime
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/units_regime --overwrite --quiet
+add_test(NAME ${PORESPH_BACKEND}.cli.units_regime
+         COMMAND ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/units_regime --overwrite --quiet
                  --set "cell.size=[0.014,0.021]" --set "run.end_time=0.005")
-set_tests_properties(${POREPH_BACKEND}.cli.units_regime PROPERTIES
+set_tests_properties(${PORESPH_BACKEND}.cli.units_regime PROPERTIES
                      PASS_REGULAR_EXPRESSION "k = [0-9.e+-]+ m\\^2 = [0-9.e+-]+ darcy = [0-9.e+-]+ mD\n  k / d\\^2 = [0-9.e+-]+ with the grain \\(Sauter\\) diameter d = 0.004 m.*no exact reference for this medium.*regime: Re = [0-9.e+-]+ \\(rho U_i d / mu, .*; Ma = [0-9.e+-]+ \\(max \\|u\\| / c\\)")
 # check plans the run: the regime from a k estimate, and dt, steps and wall
 # time from a short measured sample (marching and steady solver).
-add_test(NAME ${POREPH_BACKEND}.cli.check_plan_march
-         COMMAND ${POREPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.steady_tolerance=0.001)
-set_tests_properties(${POREPH_BACKEND}.cli.check_plan_march PROPERTIES
+add_test(NAME ${PORESPH_BACKEND}.cli.check_plan_march
+         COMMAND ${PORESPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.steady_tolerance=0.001)
+set_tests_properties(${PORESPH_BACKEND}.cli.check_plan_march PROPERTIES
                      PASS_REGULAR_EXPRESSION "particles: 732 fluid \\+ 48 solid.*memory: about.*plan:\n    estimate from the exact reference k = [0-9.e+-]+ m\\^2: U_s ~ .*regime: Re ~ [0-9.e+-]+ .*Ma ~ [0-9.e+-]+.*dt = [0-9.e+-]+ s \\(acoustic limit\\), [0-9.e+-]+ particle-steps/s measured.*to run.end_time = 0.02 s: [0-9.e+-]+ steps, about [0-9.e+-]+ s wall.*to steady state")
-add_test(NAME ${POREPH_BACKEND}.cli.check_plan_steady
-         COMMAND ${POREPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml)
-set_tests_properties(${POREPH_BACKEND}.cli.check_plan_steady PROPERTIES
+add_test(NAME ${PORESPH_BACKEND}.cli.check_plan_steady
+         COMMAND ${PORESPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml)
+set_tests_properties(${PORESPH_BACKEND}.cli.check_plan_steady PROPERTIES
                      PASS_REGULAR_EXPRESSION "steady solver: pseudo time step [0-9.e+-]+ s, [0-9.e+-]+ s per iteration.*at most run.max_iterations = 5000 iterations: [0-9.e+-]+ s wall")
-add_test(NAME ${POREPH_BACKEND}.cli.no_overwrite
-         COMMAND ${CLI_DIR}/expect.sh 2 "not empty.*--overwrite" ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke)
-set_tests_properties(${POREPH_BACKEND}.cli.no_overwrite PROPERTIES FIXTURES_REQUIRED smoke_run)
+add_test(NAME ${PORESPH_BACKEND}.cli.no_overwrite
+         COMMAND ${CLI_DIR}/expect.sh 2 "not empty.*--overwrite" ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml -o ${RUNS}/smoke)
+set_tests_properties(${PORESPH_BACKEND}.cli.no_overwrite PROPERTIES FIXTURES_REQUIRED smoke_run)
 
 # Each bad case: its name, the expected message, and the arguments applied
 # to tests/cli/bad/base.toml.
 function(add_bad_case name regex)
-  add_test(NAME ${POREPH_BACKEND}.cli.bad_${name}
-           COMMAND ${CLI_DIR}/expect.sh 2 "bad/base.toml: ${regex}" ${POREPH_EXE} check ${CLI_DIR}/bad/base.toml ${ARGN})
+  add_test(NAME ${PORESPH_BACKEND}.cli.bad_${name}
+           COMMAND ${CLI_DIR}/expect.sh 2 "bad/base.toml: ${regex}" ${PORESPH_EXE} check ${CLI_DIR}/bad/base.toml ${ARGN})
 endfunction()
 add_bad_case(unknown_key "key 'fluid.viscosty': unknown key \\(did you mean 'fluid.viscosity'\\?\\)" --set fluid.viscosty=2)
 add_bad_case(wrong_type "key 'fluid.density': expected a number, got a string" --set fluid.density='heavy')
@@ -115,31 +115,31 @@ add_bad_case(steady_moving "key 'run.solver': steady needs numerics.particles = 
 add_bad_case(auto_sound_speed_moving "key 'fluid.sound_speed': auto needs numerics.particles" --set fluid.sound_speed=auto)
 add_bad_case(bad_sound_speed_word "key 'fluid.sound_speed': expected a number or \"auto\", got 'fast'" --set fluid.sound_speed=fast)
 add_bad_case(wrong_dimension "key 'scene.dimension': expected 2 or 3, got 4" --set scene.dimension=4)
-add_test(NAME ${POREPH_BACKEND}.cli.bad_fraction_above_packing
+add_test(NAME ${PORESPH_BACKEND}.cli.bad_fraction_above_packing
          COMMAND ${CLI_DIR}/expect.sh 2 "fraction.toml: key 'cell.solid_fraction': expected a value in \\(0, 0.785398\\]"
-                 ${POREPH_EXE} check ${CLI_DIR}/bad/fraction.toml)
-add_test(NAME ${POREPH_BACKEND}.cli.bad_malformed
-         COMMAND ${CLI_DIR}/expect.sh 2 "malformed.toml:1: malformed TOML" ${POREPH_EXE} check ${CLI_DIR}/bad/malformed.toml)
-add_test(NAME ${POREPH_BACKEND}.cli.unwritable
-         COMMAND ${CLI_DIR}/expect.sh 2 "/proc/poresph: cannot create output directory" ${POREPH_EXE} run ${CLI_DIR}/bad/base.toml -o /proc/poresph)
-add_test(NAME ${POREPH_BACKEND}.cli.key_reference
-         COMMAND ${CLI_DIR}/key_reference.sh ${POREPH_EXE} ${PROJECT_SOURCE_DIR}/cases/README.md)
+                 ${PORESPH_EXE} check ${CLI_DIR}/bad/fraction.toml)
+add_test(NAME ${PORESPH_BACKEND}.cli.bad_malformed
+         COMMAND ${CLI_DIR}/expect.sh 2 "malformed.toml:1: malformed TOML" ${PORESPH_EXE} check ${CLI_DIR}/bad/malformed.toml)
+add_test(NAME ${PORESPH_BACKEND}.cli.unwritable
+         COMMAND ${CLI_DIR}/expect.sh 2 "/proc/poresph: cannot create output directory" ${PORESPH_EXE} run ${CLI_DIR}/bad/base.toml -o /proc/poresph)
+add_test(NAME ${PORESPH_BACKEND}.cli.key_reference
+         COMMAND ${CLI_DIR}/key_reference.sh ${PORESPH_EXE} ${PROJECT_SOURCE_DIR}/cases/README.md)
 # The workflows end to end on the smoke case, reduced.
-add_test(NAME ${POREPH_BACKEND}.cli.darcy_fit
-         COMMAND ${POREPH_EXE} permeability ${PROJECT_SOURCE_DIR}/cases/smoke.toml --forces 4.9,9.8
+add_test(NAME ${PORESPH_BACKEND}.cli.darcy_fit
+         COMMAND ${PORESPH_EXE} permeability ${PROJECT_SOURCE_DIR}/cases/smoke.toml --forces 4.9,9.8
                  --set run.end_time=0.05 -o ${RUNS}/darcy --overwrite)
-set_tests_properties(${POREPH_BACKEND}.cli.darcy_fit PROPERTIES
+set_tests_properties(${PORESPH_BACKEND}.cli.darcy_fit PROPERTIES
                      PASS_REGULAR_EXPRESSION "k = [0-9.e+-]+ m\\^2 = .* darcy = .* mD, relative residual")
-add_test(NAME ${POREPH_BACKEND}.cli.convergence
-         COMMAND ${POREPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --per-diameter 6,8
+add_test(NAME ${PORESPH_BACKEND}.cli.convergence
+         COMMAND ${PORESPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --per-diameter 6,8
                  --set run.end_time=0.03 -o ${RUNS}/convergence --overwrite)
-set_tests_properties(${POREPH_BACKEND}.cli.convergence PROPERTIES PASS_REGULAR_EXPRESSION "\n +march +8 +780 +[0-9]+"
+set_tests_properties(${PORESPH_BACKEND}.cli.convergence PROPERTIES PASS_REGULAR_EXPRESSION "\n +march +8 +780 +[0-9]+"
                      FIXTURES_SETUP convergence)
 # Both solvers in one study (fixed particles), plotted on one figure.
-add_test(NAME ${POREPH_BACKEND}.cli.convergence_solvers
-         COMMAND ${POREPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.particles=fixed
+add_test(NAME ${PORESPH_BACKEND}.cli.convergence_solvers
+         COMMAND ${PORESPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.particles=fixed
                  --per-diameter 6,8 --solvers march,steady --set run.end_time=0.3 -o ${RUNS}/convergence_solvers --overwrite)
-set_tests_properties(${POREPH_BACKEND}.cli.convergence_solvers PROPERTIES
+set_tests_properties(${PORESPH_BACKEND}.cli.convergence_solvers PROPERTIES
                      PASS_REGULAR_EXPRESSION "\n +march +8 +772 .*\n +steady +8 +772 " FIXTURES_SETUP convergence_solvers)
 # The plotting script on the workflows' output: each PNG is written and
 # shows data (tests/cli/png_check.py: coloured pixels, not an empty frame).
@@ -152,21 +152,21 @@ function(add_plot_test name fixture kind dir)
   if(kind STREQUAL "slice")
     set(pixels 50000)
   endif()
-  add_test(NAME ${POREPH_BACKEND}.cli.plot_${name}
+  add_test(NAME ${PORESPH_BACKEND}.cli.plot_${name}
            COMMAND sh -c "\"$0\" \"$1\" ${kind} ${dir} ${dir}/${name}.png && \"$0\" \"$2\" --min-pixels ${pixels} ${dir}/${name}.png"
                    /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/plot.py ${CLI_DIR}/png_check.py)
-  set_tests_properties(${POREPH_BACKEND}.cli.plot_${name} PROPERTIES FIXTURES_REQUIRED ${fixture}
+  set_tests_properties(${PORESPH_BACKEND}.cli.plot_${name} PROPERTIES FIXTURES_REQUIRED ${fixture}
                        PASS_REGULAR_EXPRESSION "${name}.png: [0-9]+x[0-9]+ px, [0-9]+ coloured")
 endfunction()
 add_plot_test(convergence_solvers convergence_solvers convergence ${RUNS}/convergence_solvers)
-set_tests_properties(${POREPH_BACKEND}.cli.darcy_fit PROPERTIES FIXTURES_SETUP darcy)
+set_tests_properties(${PORESPH_BACKEND}.cli.darcy_fit PROPERTIES FIXTURES_SETUP darcy)
 add_plot_test(convergence convergence convergence ${RUNS}/convergence)
 # Without an exact reference (a rectangular cell) the study says none and
 # n/a, never a 0 % error, and its plot shows k itself.
-add_test(NAME ${POREPH_BACKEND}.cli.convergence_no_reference
-         COMMAND ${POREPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --per-diameter 8,16
+add_test(NAME ${PORESPH_BACKEND}.cli.convergence_no_reference
+         COMMAND ${PORESPH_EXE} convergence ${PROJECT_SOURCE_DIR}/cases/smoke.toml --per-diameter 8,16
                  --set "cell.size=[0.014,0.021]" --set run.end_time=0.01 -o ${RUNS}/convergence_no_reference --overwrite)
-set_tests_properties(${POREPH_BACKEND}.cli.convergence_no_reference PROPERTIES
+set_tests_properties(${PORESPH_BACKEND}.cli.convergence_no_reference PROPERTIES
                      PASS_REGULAR_EXPRESSION "\n +march +16 +[0-9]+ +[0-9]+ +[0-9.]+ +[0-9.e+-]+ +none +n/a +n/a\n"
                      FIXTURES_SETUP convergence_no_reference)
 add_plot_test(convergence_no_reference convergence_no_reference convergence ${RUNS}/convergence_no_reference)
@@ -183,78 +183,78 @@ foreach(fig fig2b fig3b fig4 fig6 fig6-2d slice)
   elseif(fig STREQUAL "slice")
     set(pixels 50000)
   endif()
-  add_test(NAME ${POREPH_BACKEND}.figures.${fig}
-           COMMAND sh -c "env POREPH=$0 FIGURES_OUT=$1 bash tools/figures.sh ${fig} --quick && \"$2\" \"$3\" --min-pixels ${pixels} $1/${fig}/*.png"
-                   ${POREPH_EXE} ${RUNS}/figures /usr/bin/python3 ${CLI_DIR}/png_check.py
+  add_test(NAME ${PORESPH_BACKEND}.figures.${fig}
+           COMMAND sh -c "env PORESPH=$0 FIGURES_OUT=$1 bash tools/figures.sh ${fig} --quick && \"$2\" \"$3\" --min-pixels ${pixels} $1/${fig}/*.png"
+                   ${PORESPH_EXE} ${RUNS}/figures /usr/bin/python3 ${CLI_DIR}/png_check.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${POREPH_BACKEND}.figures.${fig} PROPERTIES PASS_REGULAR_EXPRESSION "${fig}[^\n]*\\.png\n.*figures in.*\\.png: [0-9]+x[0-9]+ px")
+  set_tests_properties(${PORESPH_BACKEND}.figures.${fig} PROPERTIES PASS_REGULAR_EXPRESSION "${fig}[^\n]*\\.png\n.*figures in.*\\.png: [0-9]+x[0-9]+ px")
 endforeach()
-add_test(NAME ${POREPH_BACKEND}.cli.steady_stop
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.end_time=1.0
+add_test(NAME ${PORESPH_BACKEND}.cli.steady_stop
+         COMMAND ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set run.end_time=1.0
                  --set run.steady_tolerance=0.01 --set run.steady_window=0.02 -o ${RUNS}/steady --overwrite)
-set_tests_properties(${POREPH_BACKEND}.cli.steady_stop PROPERTIES PASS_REGULAR_EXPRESSION "smoke: steady on")
+set_tests_properties(${PORESPH_BACKEND}.cli.steady_stop PROPERTIES PASS_REGULAR_EXPRESSION "smoke: steady on")
 # Without run.steady_window the steady test follows the transient, not the
 # end time: the smoke case on fixed particles with end_time 5 s stops well
 # before the 0.5 s that a window of end_time / 20 needed.
-add_test(NAME ${POREPH_BACKEND}.cli.steady_window_from_physics
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.particles=fixed
+add_test(NAME ${PORESPH_BACKEND}.cli.steady_window_from_physics
+         COMMAND ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.particles=fixed
                  --set run.end_time=5 --set run.steady_tolerance=0.002 -o ${RUNS}/steady_window --overwrite --quiet)
-set_tests_properties(${POREPH_BACKEND}.cli.steady_window_from_physics PROPERTIES FIXTURES_SETUP steady_window)
-add_test(NAME ${POREPH_BACKEND}.cli.steady_window_stop
+set_tests_properties(${PORESPH_BACKEND}.cli.steady_window_from_physics PROPERTIES FIXTURES_SETUP steady_window)
+add_test(NAME ${PORESPH_BACKEND}.cli.steady_window_stop
          COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'/result.json')); t=r['simulated_time_s']; print('stopped at t = %.3f s, window %.4f s' % (t, r['scene']['steady_window_s'])); sys.exit(not (r['status']=='steady' and t < 0.3))" ${RUNS}/steady_window)
-set_tests_properties(${POREPH_BACKEND}.cli.steady_window_stop PROPERTIES FIXTURES_REQUIRED steady_window)
+set_tests_properties(${PORESPH_BACKEND}.cli.steady_window_stop PROPERTIES FIXTURES_REQUIRED steady_window)
 # A run driven unstable (all four dt factors far too large) stops with exit 3,
 # a one-line diagnosis and a final snapshot of the failing state.
-add_test(NAME ${POREPH_BACKEND}.cli.unstable_diagnosis
+add_test(NAME ${PORESPH_BACKEND}.cli.unstable_diagnosis
          COMMAND ${CLI_DIR}/expect.sh 3 "unstable run stopped at step [0-9]+, t = .*density deviation .* exceeds the bound.*particle [0-9]+ \\(fluid\\) at"
-                 ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.cfl=4 --set numerics.viscous_number=1 --set numerics.force_number=1
+                 ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.cfl=4 --set numerics.viscous_number=1 --set numerics.force_number=1
                  --set numerics.damping_number=20 -o ${RUNS}/unstable --overwrite --quiet)
-add_test(NAME ${POREPH_BACKEND}.cli.unstable_snapshot
+add_test(NAME ${PORESPH_BACKEND}.cli.unstable_snapshot
          COMMAND /usr/bin/python3 -c "import json,h5py,sys; r=json.load(open(sys.argv[1]+'/result.json')); assert r['status']=='unstable' and 'permeability' not in r; f=h5py.File(sys.argv[1]+'/snapshot_000001.h5'); assert f.attrs['step']==r['steps'], (f.attrs['step'], r['steps']); print('final snapshot at step', r['steps'])" ${RUNS}/unstable)
-set_tests_properties(${POREPH_BACKEND}.cli.unstable_snapshot PROPERTIES DEPENDS ${POREPH_BACKEND}.cli.unstable_diagnosis)
+set_tests_properties(${PORESPH_BACKEND}.cli.unstable_snapshot PROPERTIES DEPENDS ${PORESPH_BACKEND}.cli.unstable_diagnosis)
 # Physics regression on the real executable: the 2D square array at solid
 # fraction 0.064 (8 particles per diameter, fixed particles, steady-state stop)
 # against Sangani & Acrivos; measured -0.8 %.
-add_test(NAME ${POREPH_BACKEND}.cli.permeability_2d
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.particles=fixed
+add_test(NAME ${PORESPH_BACKEND}.cli.permeability_2d
+         COMMAND ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/smoke.toml --set numerics.particles=fixed
                  --set run.end_time=0.3 --set run.steady_tolerance=0.002 --set run.steady_window=0.02
                  --set output.snapshot_interval=1 -o ${RUNS}/permeability_2d --overwrite --quiet)
-set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d PROPERTIES FIXTURES_SETUP permeability_2d)
-add_test(NAME ${POREPH_BACKEND}.cli.permeability_2d_error
+set_tests_properties(${PORESPH_BACKEND}.cli.permeability_2d PROPERTIES FIXTURES_SETUP permeability_2d)
+add_test(NAME ${PORESPH_BACKEND}.cli.permeability_2d_error
          COMMAND /usr/bin/python3 -c "import json,sys; k=json.load(open(sys.argv[1]+'/result.json'))['permeability']; e=k['relative_error']; print('k error against Sangani & Acrivos: %+.2f %%' % (100*e)); sys.exit(abs(e) > 0.02)" ${RUNS}/permeability_2d)
-set_tests_properties(${POREPH_BACKEND}.cli.permeability_2d_error PROPERTIES FIXTURES_REQUIRED permeability_2d)
+set_tests_properties(${PORESPH_BACKEND}.cli.permeability_2d_error PROPERTIES FIXTURES_REQUIRED permeability_2d)
 # The steady solver's answer is the marching's (run to a 1e-5 steady
 # tolerance) to better than the case's steady tolerance: the default 2D case
 # at 16 per diameter and the 3D simple cubic array at 0.393, 10 per diameter.
-add_test(NAME ${POREPH_BACKEND}.cli.steady_solver_2d
-         COMMAND /usr/bin/python3 ${CLI_DIR}/steady_vs_march.py ${POREPH_EXE} ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml
+add_test(NAME ${PORESPH_BACKEND}.cli.steady_solver_2d
+         COMMAND /usr/bin/python3 ${CLI_DIR}/steady_vs_march.py ${PORESPH_EXE} ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml
                  ${RUNS}/steady_solver_2d --set resolution.spacing=0.00025)
-add_test(NAME ${POREPH_BACKEND}.cli.steady_solver_3d
-         COMMAND /usr/bin/python3 ${CLI_DIR}/steady_vs_march.py ${POREPH_EXE} ${PROJECT_SOURCE_DIR}/cases/sphere-3d-c0.393.toml
+add_test(NAME ${PORESPH_BACKEND}.cli.steady_solver_3d
+         COMMAND /usr/bin/python3 ${CLI_DIR}/steady_vs_march.py ${PORESPH_EXE} ${PROJECT_SOURCE_DIR}/cases/sphere-3d-c0.393.toml
                  ${RUNS}/steady_solver_3d --set resolution.per_diameter=10)
 # A steady solve that cannot converge in its iterations says so (exit 5, the
 # residual history) and reports no permeability.
-add_test(NAME ${POREPH_BACKEND}.cli.steady_not_converged
+add_test(NAME ${PORESPH_BACKEND}.cli.steady_not_converged
          COMMAND ${CLI_DIR}/expect.sh 5 "not converged in run.max_iterations = 20 iterations: relative residual .* \\(19\\); estimated error"
-                 ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml --set run.solver=steady
+                 ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml --set run.solver=steady
                  --set run.max_iterations=20 -o ${RUNS}/steady_not_converged --overwrite --quiet)
-add_test(NAME ${POREPH_BACKEND}.cli.steady_not_converged_result
+add_test(NAME ${PORESPH_BACKEND}.cli.steady_not_converged_result
          COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'/result.json')); assert r['status']=='not converged' and not r['steady_solver']['converged'] and 'permeability' not in r, r['status']; print('no k reported; residual', r['steady_solver']['relative_residual'])" ${RUNS}/steady_not_converged)
-set_tests_properties(${POREPH_BACKEND}.cli.steady_not_converged_result PROPERTIES DEPENDS ${POREPH_BACKEND}.cli.steady_not_converged)
+set_tests_properties(${PORESPH_BACKEND}.cli.steady_not_converged_result PROPERTIES DEPENDS ${PORESPH_BACKEND}.cli.steady_not_converged)
 # Too low a sound speed (PySPH's lattice_cylinders at c = 4e-4 m/s, below its
 # 5e-4): the steady state passes the density bound and the diagnosis names
 # the sound speed Morris et al.'s criteria ask for; fluid.sound_speed = "auto"
 # picks one. The density converges slower than the momentum (at 5e-4 m/s its
 # deviation is 0.042 at the default residual tolerance, 0.062 converged), so
 # the case sits well past the bound.
-add_test(NAME ${POREPH_BACKEND}.cli.sound_speed_hint
+add_test(NAME ${PORESPH_BACKEND}.cli.sound_speed_hint
          COMMAND ${CLI_DIR}/expect.sh 3 "steady state with density deviation 0.0[6-9][0-9]* beyond the bound.*the sound speed c = 0.0004 m/s is too low.*fluid.sound_speed = 0.0012[0-9] m/s keeps delta near 0.01"
-                 ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/lattice-cylinders-pysph.toml --set numerics.particles=fixed
+                 ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/lattice-cylinders-pysph.toml --set numerics.particles=fixed
                  --set run.solver=steady --set fluid.sound_speed=0.0004 -o ${RUNS}/sound_speed_hint --overwrite --quiet)
-add_test(NAME ${POREPH_BACKEND}.cli.sound_speed_auto
-         COMMAND ${POREPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml --set fluid.sound_speed=auto
+add_test(NAME ${PORESPH_BACKEND}.cli.sound_speed_auto
+         COMMAND ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml --set fluid.sound_speed=auto
                  --set resolution.spacing=0.00025 -o ${RUNS}/sound_speed_auto --overwrite --quiet)
-set_tests_properties(${POREPH_BACKEND}.cli.sound_speed_auto PROPERTIES
+set_tests_properties(${PORESPH_BACKEND}.cli.sound_speed_auto PROPERTIES
                      PASS_REGULAR_EXPRESSION "sound speed auto: c = 11.71 m/s.*max density deviation [0-9.]+e-0[34]")
 # Real media (tests/cli/real_media.py): image readers (crop, coarsening)
 # against grains and presets, malformed files, supercells, tensor symmetry,
@@ -264,37 +264,46 @@ set_tests_properties(${POREPH_BACKEND}.cli.sound_speed_auto PROPERTIES
 # The random packings against Kozeny-Carman (about 2.5 min) run in the OpenMP
 # build only.
 set(_media readers malformed supercell symmetry exact percolation boundaries scale)
-if(POREPH_BACKEND STREQUAL "OpenMP")
+if(PORESPH_BACKEND STREQUAL "OpenMP")
   list(APPEND _media packing)
 endif()
 foreach(media ${_media})
-  add_test(NAME ${POREPH_BACKEND}.media.${media}
-           COMMAND /usr/bin/python3 ${CLI_DIR}/real_media.py ${POREPH_EXE} ${RUNS}/media_${media} ${media})
+  add_test(NAME ${PORESPH_BACKEND}.media.${media}
+           COMMAND /usr/bin/python3 ${CLI_DIR}/real_media.py ${PORESPH_EXE} ${RUNS}/media_${media} ${media})
 endforeach()
 # Faults (tests/cli/faults.py): bad command lines, a second run into a busy
 # output directory, --overwrite, a full disk (a file-size limit), SIGINT and
 # SIGTERM mid-run, JSON that parses, checkpoint and restart.
 foreach(fault options directory disk signals json restart)
-  add_test(NAME ${POREPH_BACKEND}.faults.${fault}
-           COMMAND /usr/bin/python3 ${CLI_DIR}/faults.py ${POREPH_EXE} ${RUNS}/faults_${fault} ${fault})
+  add_test(NAME ${PORESPH_BACKEND}.faults.${fault}
+           COMMAND /usr/bin/python3 ${CLI_DIR}/faults.py ${PORESPH_EXE} ${RUNS}/faults_${fault} ${fault})
 endforeach()
 # Exact walls (docs/walls.md): plane Poiseuille at offsets to the lattice,
 # second order at every offset, and the square array at solid fraction 0.7
 # (throats 3.8 spacings wide) within 3 % at 64 per diameter (lattice walls:
 # +7.5 %).
-add_test(NAME ${POREPH_BACKEND}.walls.exact_offset
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${POREPH_EXE} --spacings 16,32
+add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 16,32
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.05 --min-order 1.8 --work ${RUNS}/walls_offset)
-add_test(NAME ${POREPH_BACKEND}.walls.exact_throat
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${POREPH_EXE} --fractions 0.7
+add_test(NAME ${PORESPH_BACKEND}.walls.exact_throat
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${PORESPH_EXE} --fractions 0.7
                  --per-diameter 64 --surfaces exact --max-error 3 --work ${RUNS}/walls_throat)
 # The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
-add_test(NAME ${POREPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${POREPH_EXE}
+add_test(NAME ${PORESPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${PORESPH_EXE}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The build accepts a user's newer-major Kokkos and rejects one before 3.4
 # (configure only, against copies of this build's Kokkos; host backends).
+# find_package(poresph) against the installed tree: a small project builds
+# and runs (OpenMP build only: it compiles the solver once more).
+if(_poresph_backend STREQUAL "OPENMP")
+  add_test(NAME ${PORESPH_BACKEND}.cmake.downstream
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/downstream.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${Kokkos_DIR} ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/cases/smoke.toml)
+  set_tests_properties(${PORESPH_BACKEND}.cmake.downstream PROPERTIES
+                       PASS_REGULAR_EXPRESSION "downstream: 780 particles, 20 steps to t = ")
+endif()
 if(NOT _poresph_backend STREQUAL "CUDA")
-  add_test(NAME ${POREPH_BACKEND}.cmake.kokkos_versions
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/kokkos_versions.sh ${Kokkos_DIR} ${PROJECT_SOURCE_DIR} ${POREPH_BACKEND})
+  add_test(NAME ${PORESPH_BACKEND}.cmake.kokkos_versions
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/kokkos_versions.sh ${Kokkos_DIR} ${PROJECT_SOURCE_DIR} ${PORESPH_BACKEND})
 endif()

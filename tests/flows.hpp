@@ -13,18 +13,18 @@ namespace poresph::testing {
 
 // Plane channel: fluid in 0 < y' < L (y' = y - y0), solid walls beyond it
 // with enough layers for the kernel support, periodic in x (and z).
-inline Scene channel(int dim, int across, WallModel wall, KernelType kernel, double h_ratio, double nu, double force,
+inline Scene channel(int dim, int across, WallModel wall, KernelType kernel, double h_over_dx, double nu, double force,
                      double wall_speed = 0.0) {
   Scene s;
   s.dim = dim;
   s.dx = 1e-3 / across;
   s.kernel = kernel;
-  s.h_ratio = h_ratio;
+  s.h_over_dx = h_over_dx;
   s.wall = wall;
   s.rho0 = 1000.0;
   s.mu = nu * s.rho0;
   const double L = across * s.dx;
-  const double support = (kernel == KernelType::Quintic ? 3.0 : 2.0) * s.h_ratio * s.dx;
+  const double support = (kernel == KernelType::Quintic ? 3.0 : 2.0) * s.h_over_dx * s.dx;
   const int layers = static_cast<int>(std::ceil(support / s.dx));
   const double y0 = layers * s.dx;
   const double periodic = (dim == 2 ? 8 : 6) * s.dx;  // > 2 support radii
@@ -62,7 +62,7 @@ void set_state(const Particles<D, MemorySpace>& p, const VecHost& v, const Scala
 // A 2D channel on moving particles with a small skin: frequent rebuilds.
 inline Scene rebuilding_channel_2d() {
   Scene s = channel(2, 16, WallModel::Dummy, KernelType::WendlandC2, 1.3, 1e-6, 8e-3);
-  s.skin_ratio = 0.02;
+  s.skin = 0.02;
   return s;
 }
 
@@ -78,7 +78,7 @@ inline Scene fixed_grain_2d() {
   g.centre = {0.007, 0.007, 0};
   s.solids = {g};
   s.body_force = {0, -9.8, 0};
-  s.fixed_particles = true;
+  s.particles = ParticleMotion::Fixed;
   return s;
 }
 

@@ -23,7 +23,7 @@ Scene periodic_fluid() {
   s.box = {L, L, 0};
   s.mu = 1e-3;
   s.c = 0.05;
-  s.initial = "taylor_green";
+  s.initial = InitialField::TaylorGreen;
   s.initial_amplitude = 1e-3;
   s.body_force = {3e-3, -1e-3, 0};
   return s;
@@ -81,11 +81,11 @@ TEST(Conservation, RestStaysAtRest) {
 // 4.5e-2 and -1.7e-2 of the scales here and ran away at Re ~ 100.
 TEST(Conservation, EulerianConvectionIsSkew) {
   Scene s = periodic_fluid();
-  s.fixed_particles = true;
-  s.initial = "rest";
+  s.particles = ParticleMotion::Fixed;
+  s.initial = InitialField::Rest;
   s.body_force = {0, 0, 0};
   Scene with = s;
-  with.convection = true;
+  with.particles = ParticleMotion::Eulerian;
   Solver<2, WendlandC2<2>> plain(s), eulerian(with);
   const auto& p = plain.particles();
   auto v = Kokkos::create_mirror(p.v);

@@ -67,17 +67,17 @@ Scene taylor_green_scene(double U) {
   s.box = {L, L, 0};
   s.mu = nu * s.rho0;
   s.c = 10 * U;
-  s.initial = "taylor_green";
+  s.initial = InitialField::TaylorGreen;
   s.initial_amplitude = U;
   return s;
 }
 
-double taylor_green_error(const char* label, ViscosityForm form, double h_ratio, double xi) {
+double taylor_green_error(const char* label, ViscosityForm form, double h_over_dx, double xi) {
   Scene s = taylor_green_scene(1e-3);
   const double L = s.box[0], nu = s.mu / s.rho0;
   s.viscosity = form;
-  s.h_ratio = h_ratio;
-  s.xi = xi;
+  s.h_over_dx = h_over_dx;
+  s.viscous_constant = xi;
   Solver<2, WendlandC2<2>> solver(s);
   auto energy = [&] {
     auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().v);
@@ -90,7 +90,7 @@ double taylor_green_error(const char* label, ViscosityForm form, double h_ratio,
   run_until(solver, 1.0 / -b);
   const double rate = 0.5 * std::log(energy() / e0) / solver.time();
   std::printf("[taylor-green 2D %s, h/dx %.1f] decay rate %.3f 1/s, exact %.3f 1/s: error %+.2f %% (%ld steps)\n",
-              label, h_ratio, rate, b, 100 * (rate / b - 1), solver.steps());
+              label, h_over_dx, rate, b, 100 * (rate / b - 1), solver.steps());
   return rate / b - 1;
 }
 
@@ -121,8 +121,7 @@ double taylor_green_ns_error(bool convection) {
   const double U = 5e-2;
   Scene s = taylor_green_scene(U);
   const double L = s.box[0], nu = s.mu / s.rho0;
-  s.fixed_particles = true;
-  s.convection = convection;
+  s.particles = convection ? ParticleMotion::Eulerian : ParticleMotion::Fixed;
   Solver<2, WendlandC2<2>> solver(s);
   const double k = 2 * M_PI / L, b = -2 * nu * k * k;
   run_until(solver, 0.5 / -b);

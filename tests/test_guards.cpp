@@ -11,7 +11,7 @@ using namespace poresph;
 
 TEST(Guards, FluidParticleInsideGrainStopsWithDiagnosis) {
   Scene s = poresph::testing::fixed_grain_2d();
-  s.fixed_particles = false;  // the guard watches moving particles only
+  s.particles = ParticleMotion::Moving;  // the guard watches moving particles only
   s.guard_interval = 1;
   Solver<2, WendlandC2<2>> solver(s);
   solver.step();  // a clean state passes the guard

@@ -12,10 +12,10 @@ using namespace poresph;
 namespace {
 
 template <int D, class Kernel>
-void lattice_sums(const char* name, double h_ratio, double tolerance) {
-  const double dx = 1.0, h = h_ratio * dx;
+void lattice_sums(const char* name, double h_over_dx, double tolerance) {
+  const double dx = 1.0, h = h_over_dx * dx;
   const Kernel kernel(h);
-  const int reach = static_cast<int>(std::ceil(Kernel::support_ratio * h_ratio)) + 1;
+  const int reach = static_cast<int>(std::ceil(Kernel::support_ratio * h_over_dx)) + 1;
   double sum_w = 0.0, sum_grad[3] = {0, 0, 0}, moment = 0.0;
   int idx[3] = {-reach, -reach, -reach};
   while (idx[D - 1] <= reach) {
@@ -33,7 +33,7 @@ void lattice_sums(const char* name, double h_ratio, double tolerance) {
     }
   }
   std::printf("[kernel %s %dD h/dx=%.2f] sum W V - 1 = %+.2e, |sum grad W V| = %.1e, sum x dW/dx V + 1 = %+.2e\n", name,
-              D, h_ratio, sum_w - 1.0,
+              D, h_over_dx, sum_w - 1.0,
               std::sqrt(sum_grad[0] * sum_grad[0] + sum_grad[1] * sum_grad[1] + sum_grad[2] * sum_grad[2]),
               moment + 1.0);
   EXPECT_NEAR(sum_w, 1.0, tolerance);

@@ -129,7 +129,7 @@ TEST(LinearModes, DummyWallsReflectSoundWithoutLossOrGain) {
   const double nu = 1e-5, c = 1.0;
   Scene channel = poresph::testing::channel(2, across, WallModel::Dummy, KernelType::WendlandC2, 1.3, nu, 0.0);
   channel.c = c;
-  channel.fixed_particles = true;
+  channel.particles = ParticleMotion::Fixed;
   const double L = across * channel.dx, k = M_PI / L;
   Scene periodic = channel;
   periodic.solids.clear();

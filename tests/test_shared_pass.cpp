@@ -26,7 +26,7 @@ Scene grain_cell(int dim) {
   g.diameter = 0.45 * L;
   g.centre = {0.5 * L, 0.5 * L, dim == 3 ? 0.5 * L : 0.0};
   s.solids = {g};
-  s.fixed_particles = true;
+  s.particles = ParticleMotion::Fixed;
   s.mu = 1e-3;
   s.c = 0.05;
   s.body_force = {0, 0, 0};

@@ -23,12 +23,12 @@ TEST(Stepping, BatchMatchesSingleStepsBitwise) {
     for (long k = 0; k < n; ++k) single.step();
     batched.advance(1e300, n);
     std::printf("[stepping] %s particles: %ld steps, %ld rebuilds; read-backs %ld single, %ld batched\n",
-                s.fixed_particles ? "fixed" : "moving", n, batched.rebuilds(), single.syncs(), batched.syncs());
+                to_string(s.particles), n, batched.rebuilds(), single.syncs(), batched.syncs());
     expect_same_state(single, batched);
     EXPECT_GE(single.syncs(), n);
     // One per batch of at most 512 steps, plus two around each rebuild.
     EXPECT_LE(batched.syncs(), (n + 511) / 512 + 2 * batched.rebuilds());
-    if (!s.fixed_particles) {
+    if (s.particles == ParticleMotion::Moving) {
       EXPECT_GT(batched.rebuilds(), 3);
     }
   }
@@ -88,7 +88,7 @@ TEST(Stepping, StepLongerThanTheSkinIsCapped) {
   // step is capped at the skin and the lists are rebuilt each step, where a
   // step the fresh lists cannot take used to make advance() rebuild forever.
   Scene s = rebuilding_channel_2d();
-  s.skin_ratio = 1e-6;
+  s.skin = 1e-6;
   Solver2 solver(s);
   const long n = 20;
   solver.advance(1e300, n);

@@ -8,12 +8,12 @@
 #     fig6-2d  the same for the 2D square array (Sangani & Acrivos), dummy and paper walls
 #     slice  velocity on the plane through the grain centre (Figs. 3a and 5)
 # Output: runs/figures/FIGURE/, or $FIGURES_OUT/FIGURE/ (the PNG files and the
-# CSV/JSON they are made from); $POREPH names the executable. --quick runs a reduced version (coarse, short: what CI runs); without
+# CSV/JSON they are made from); $PORESPH names the executable. --quick runs a reduced version (coarse, short: what CI runs); without
 # it, the resolutions of docs/validation.md's tables (about 10 minutes a point on 2 cores).
 set -euo pipefail
 fig=${1:?usage: tools/figures.sh fig2b|fig3b|fig4|fig6|fig6-2d|slice [--quick]}
 quick=${2:-}
-poresph=${POREPH:-build/openmp/src/poresph}
+poresph=${PORESPH:-build/openmp/src/poresph}
 [ -x "$poresph" ] || { cmake --preset openmp >/dev/null && cmake --build --preset openmp >/dev/null; }
 out=${FIGURES_OUT:-runs/figures}/$fig
 mkdir -p "$out"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The stress suite: stiff and extreme cases, each with what it stresses and
 # what counts as a pass, run through the real executable; prints a table.
-#   usage: cases/stress/run.sh [--reduced] [POREPH_EXE]   (from the repository root)
+#   usage: cases/stress/run.sh [--reduced] [PORESPH_EXE]   (from the repository root)
 # Pass means a stable, bounded result within the stated bounds, or, where the
 # case is meant to fail, an early stop (exit 3) or rejection (exit 2) with a
 # one-line diagnosis. --reduced runs the cases that take seconds (CI).

@@ -16,7 +16,7 @@ with the acoustic and viscous limits switched off: the force criterion alone
 must then keep the run stable. Prints a Markdown table with each default's
 margin; exits non-zero if a default exceeds half of its limit.
 
-  usage: cases/stress/stability_map.py [POREPH_EXE] [STEPS]   (from the repository root)
+  usage: cases/stress/stability_map.py [PORESPH_EXE] [STEPS]   (from the repository root)
 """
 import os
 import subprocess

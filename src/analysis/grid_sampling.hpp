@@ -28,7 +28,7 @@ GridFields sample_grid_fields(const SolverT& solver, const PoreGrid& grid, const
   Kokkos::View<double*, Mem> weight(Kokkos::view_alloc(solver.space(), "poresph::grid_weights"), points);
   const Kokkos::Array<int, 3> n{grid.n[0], grid.n[1], grid.n[2]};
   const double dx = grid.dx;
-  if (scene.fixed_particles) {
+  if (scene.particles != ParticleMotion::Moving) {
     Kokkos::parallel_for(
         "poresph::grid_fields_fixed", Policy(solver.space(), 0, p.n), KOKKOS_LAMBDA(const int i) {
           if (p.type(i) != Fluid) return;

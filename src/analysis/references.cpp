@@ -130,4 +130,36 @@ Reference exact_reference(const Scene& s) {
   }
 }
 
+PermeabilityComparison compare_permeability(const Scene& s, long nfluid, long nsolid) {
+  const int D = s.dim;
+  PermeabilityComparison k;
+  double g2 = 0;
+  for (int d = 0; d < D; ++d) g2 += s.body_force[d] * s.body_force[d];
+  if (g2 == 0) return k;
+  double volume = 1;
+  for (int d = 0; d < D; ++d) volume *= s.box[d];
+  double diameter = 0;
+  for (const auto& sp : s.solids) {
+    if (sp.kind != SolidSpec::Sphere) return k;  // walls: not a grain array
+    diameter = sp.diameter;
+  }
+  k.available = true;
+  k.solid_fraction = nominal_solid_fraction(s);
+  k.porosity_nominal = 1 - k.solid_fraction;
+  k.porosity_discrete = nfluid * std::pow(s.dx, D) / volume;
+  k.reference = exact_reference(s);
+  if (k.reference.k > 0) {
+    // The same cell around a grain of the particles' volume.
+    k.discrete_solid_fraction = nsolid * std::pow(s.dx, D) / volume;
+    const double d_equivalent = diameter * std::pow(k.discrete_solid_fraction / k.solid_fraction, 1.0 / D);
+    try {
+      k.reference_discrete = D == 3 ? sphere_array_permeability(d_equivalent, k.discrete_solid_fraction).k
+                                    : cylinder_array_permeability(d_equivalent, k.discrete_solid_fraction).k;
+    } catch (const std::exception&) {
+      k.reference_discrete = 0;  // the particles' grain lies beyond the tables (touching spheres)
+    }
+  }
+  return k;
+}
+
 }  // namespace poresph

@@ -28,4 +28,17 @@ double nominal_solid_fraction(const Scene& scene);
 // (and no source) for any other scene or a fraction beyond the tables.
 Reference exact_reference(const Scene& scene);
 
+// What a grain scene's permeability is compared with: porosities and the
+// exact reference for a single grain in the periodic cell (simple cubic or
+// square array). Not available for walls or without a forcing.
+struct PermeabilityComparison {
+  bool available = false;
+  double porosity_discrete = 0, porosity_nominal = 0, solid_fraction = 0;
+  Reference reference{0, ""};
+  // The same reference at the solid fraction of the grain's particles
+  // (n_solid dx^D / V): the flow error without the lattice's shape error.
+  double discrete_solid_fraction = 0, reference_discrete = 0;
+};
+PermeabilityComparison compare_permeability(const Scene& scene, long fluid_particles, long solid_points);
+
 }  // namespace poresph

@@ -91,50 +91,6 @@ SnapshotData snapshot(const SolverT& solver, const PoreGrid& grid) {
   return s;
 }
 
-// What a grain scene's permeability is compared with: porosities and the
-// exact reference for a single grain in the periodic cell (simple cubic or
-// square array).
-struct Permeability {
-  bool available = false;
-  double porosity_discrete = 0, porosity_nominal = 0, solid_fraction = 0;
-  Reference reference{0, ""};
-  // The same reference at the solid fraction of the grain's particles
-  // (n_solid dx^D / V): the flow error without the lattice's shape error.
-  double discrete_solid_fraction = 0, reference_discrete = 0;
-};
-
-template <int D>
-Permeability permeability(const Scene& s, int nfluid, int nsolid) {
-  Permeability k;
-  double g2 = 0;
-  for (int d = 0; d < D; ++d) g2 += s.body_force[d] * s.body_force[d];
-  if (g2 == 0) return k;
-  double volume = 1;
-  for (int d = 0; d < D; ++d) volume *= s.box[d];
-  double diameter = 0;
-  for (const auto& sp : s.solids) {
-    if (sp.kind != SolidSpec::Sphere) return k;  // walls: not a grain array
-    diameter = sp.diameter;
-  }
-  k.available = true;
-  k.solid_fraction = nominal_solid_fraction(s);
-  k.porosity_nominal = 1 - k.solid_fraction;
-  k.porosity_discrete = nfluid * std::pow(s.dx, D) / volume;
-  k.reference = exact_reference(s);
-  if (k.reference.k > 0) {
-    // The same cell around a grain of the particles' volume.
-    k.discrete_solid_fraction = nsolid * std::pow(s.dx, D) / volume;
-    const double d_equivalent = diameter * std::pow(k.discrete_solid_fraction / k.solid_fraction, 1.0 / D);
-    try {
-      k.reference_discrete = D == 3 ? sphere_array_permeability(d_equivalent, k.discrete_solid_fraction).k
-                                    : cylinder_array_permeability(d_equivalent, k.discrete_solid_fraction).k;
-    } catch (const std::exception&) {
-      k.reference_discrete = 0;  // the particles' grain lies beyond the tables (touching spheres)
-    }
-  }
-  return k;
-}
-
 // max |rho / rho0 - 1| over the fluid of the solver's current state.
 template <int D, class SolverT>
 double max_density_deviation(const SolverT& solver) {
@@ -288,7 +244,8 @@ Geometry checked_geometry(const Scene& s, bool print) {
     msg << s.origin << ": key 'resolution.spacing': the run needs about " << need / 1e9 << " GB for "
         << r.fluid + r.solid_particles << " particles, the machine has " << have / 1e9
         << " GB available; coarsen the lattice"
-        << (s.h_ratio > Scene{}.h_ratio ? " or lower numerics.h_over_dx (a wider kernel, longer neighbour lists)" : "");
+        << (s.h_over_dx > Scene{}.h_over_dx ? " or lower numerics.h_over_dx (a wider kernel, longer neighbour lists)"
+                                            : "");
     throw SceneError(msg.str());
   }
   return geometry;
@@ -353,8 +310,8 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
   result.kinetic_energy = stats.kinetic_energy;
   const double throughput = double(result.particles) * result.steps / result.wall_time;
   // An unstable run measured nothing: no permeability is reported for it.
-  Permeability k;
-  if (result.exit_code == 0) k = permeability<D>(s, solver.fluid_count(), geo.solid);
+  PermeabilityComparison k;
+  if (result.exit_code == 0) k = compare_permeability(s, solver.fluid_count(), geo.solid);
   double k_interstitial = 0.0;
   if (g > 0 && result.exit_code == 0) {
     result.body_force = g;
@@ -401,7 +358,7 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
                 {"sound_speed_auto", s.sound_speed_auto},
                 {"body_force_m_per_s2", vec(s.body_force, 3)},
                 {"kernel", to_string(s.kernel)},
-                {"h_over_dx", s.h_ratio},
+                {"h_over_dx", s.h_over_dx},
                 {"wall_model", to_string(s.wall)},
                 {"viscosity", to_string(s.viscosity)},
                 {"cfl", s.cfl},
@@ -409,22 +366,20 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
                 {"force_number", s.force_number},
                 {"density_bound", s.density_bound},
                 {"solver", steady_solver ? "steady" : "march"},
-                {"end_time_s", s.t_end},
+                {"end_time_s", s.end_time},
                 {"steady_tolerance", s.steady_tolerance},
                 {"steady_window_s", o.march ? o.march->window() : 0.0},
-                {"steady_method", s.steady_method},
-                {"particles", !s.fixed_particles ? "moving"
-                              : s.convection     ? "eulerian"
-                                                 : "fixed"},
+                {"steady_method", to_string(s.steady_method)},
+                {"particles", to_string(s.particles)},
                 {"grain_volume", s.matched_grain_volume ? "matched" : "inside"},
                 {"viscous_constant", solver.model().viscosity.coeff / (2 * s.mu)},
-                {"eta2_over_h2", s.eta2_ratio},
+                {"eta2_over_h2", s.eta2_over_h2},
                 {"repulsion_strength_m2_per_s2", solver.model().repulsion.strength},
-                {"skin", s.skin_ratio},
+                {"skin", s.skin},
                 {"reorder", s.reorder},
                 {"traversal", s.traversal == Traversal::Team ? "team" : "range"},
                 {"neighbors", s.neighbors == NeighborSearch::Verlet ? "verlet" : "cells"},
-                {"initial", s.initial},
+                {"initial", to_string(s.initial)},
                 {"initial_amplitude_m_per_s", s.initial_amplitude},
                 {"max_steps", s.max_steps},
                 {"guard_interval", s.guard_interval},
@@ -564,7 +519,7 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
       if (regime.reynolds > reynolds_limit)
         std::printf("  warning: Re = %.3g above %g: inertia is not negligible, the flow has left the Darcy regime%s\n",
                     regime.reynolds, reynolds_limit,
-                    s.fixed_particles && !s.convection ? " (and fixed particles drop the convective term)" : "");
+                    s.particles == ParticleMotion::Fixed ? " (and fixed particles drop the convective term)" : "");
       if (regime.mach > mach_limit)
         std::printf("  warning: Ma = %.3g above %g: compressibility errors of order Ma^2; raise fluid.sound_speed\n",
                     regime.mach, mach_limit);
@@ -626,7 +581,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   for (int d = 0; d < D; ++d) longest = std::max(longest, s.box[d]);
   const double viscous_time = longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu);
   SteadyState steady(s.steady_tolerance, s.steady_window > 0 ? s.steady_window : viscous_time, s.steady_window <= 0);
-  const double sample_dt = s.sample_interval > 0 ? s.sample_interval : std::min(s.t_end / 200, steady.window() / 5);
+  const double sample_dt = s.sample_interval > 0 ? s.sample_interval : std::min(s.end_time / 200, steady.window() / 5);
   double next_sample = 0.0, next_snapshot = s.snapshot_interval > 0 ? 0.0 : 1e300;
   long samples = 0;                 // of the steady-state test
   Clock::duration earlier_loop{0};  // the loop time before a restart
@@ -644,7 +599,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   const auto loop_start = Clock::now() - earlier_loop;
   // Checkpoints of moving particles wait for a neighbour rebuild, so that a
   // restart rebuilds the same cell order and continues bit for bit.
-  const bool moving = !s.fixed_particles;
+  const bool moving = s.particles == ParticleMotion::Moving;
   std::unique_ptr<CheckpointSeries> checkpoints = opt.checkpoints ? std::make_unique<CheckpointSeries>(out) : nullptr;
   CheckpointClock checkpoint_clock(s, solver.time());
   auto write_checkpoint = [&] {
@@ -680,7 +635,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   // Whether the run may stop: steady to the tolerance by the chosen method.
   auto is_steady = [&] {
     if (s.steady_tolerance <= 0 || g == 0) return false;
-    if (s.steady_method == "plain") return steady.plain_converged();
+    if (s.steady_method == SteadyMethod::Plain) return steady.plain_converged();
     return ++samples % 5 == 0 && steady.refit().valid && steady.fit_converged();
   };
   RunResult result;
@@ -689,7 +644,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   bool interrupt_saved = false;  // the checkpoint of an interrupt is written
   bool stopped = false;          // by a signal
   try {
-    while (solver.time() < s.t_end * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps)) {
+    while (solver.time() < s.end_time * (1 - 1e-12) && (s.max_steps == 0 || solver.steps() < s.max_steps)) {
       if (solver.time() >= next_sample * (1 - 1e-12)) {
         sample();
         next_sample += sample_dt;
@@ -711,11 +666,11 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
         stopped = true;
         break;
       }
-      solver.advance(std::min({next_sample, next_snapshot, s.t_end}),
+      solver.advance(std::min({next_sample, next_snapshot, s.end_time}),
                      s.max_steps > 0 ? s.max_steps - solver.steps() : 0, want_checkpoint && moving);
       if (progress.due()) {
         const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
-        const double frac = solver.time() / s.t_end;
+        const double frac = solver.time() / s.end_time;
         progress.print(
             format("%5.1f%% step %ld t=%.4g s dt=%.2e s (%s) U_s=%.3e m/s KE=%.3e J%s drho=%.1e "
                    "%.2e p-steps/s ETA %.0f s",
@@ -744,7 +699,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   o.stats = stats;
   // The steady value: the fit's extrapolation, else the last window's mean.
   const bool fitted =
-      s.steady_tolerance > 0 && s.steady_method == "fit" && steady.fit().valid && result.status == "steady";
+      s.steady_tolerance > 0 && s.steady_method == SteadyMethod::Fit && steady.fit().valid && result.status == "steady";
   o.superficial = fitted                   ? steady.fit().u_inf
                   : s.steady_tolerance > 0 ? steady.window_mean()
                                            : (g > 0 ? along(stats.superficial) : 0.0);
@@ -997,17 +952,28 @@ std::vector<RunResult> run(const Scene& base, const std::vector<Forcing>& forcin
   return results;
 }
 
+template <class Kernel>
+struct KernelTag {
+  using type = Kernel;
+};
+
+// f(KernelTag<Kernel>{}) for the smoothing kernel `kernel` in D dimensions.
+template <int D, class F>
+auto with_kernel(KernelType kernel, F&& f) {
+  switch (kernel) {
+    case KernelType::CubicSpline:
+      return f(KernelTag<CubicSpline<D>>{});
+    case KernelType::WendlandC2:
+      return f(KernelTag<WendlandC2<D>>{});
+    case KernelType::Quintic:
+      break;
+  }
+  return f(KernelTag<Quintic<D>>{});
+}
+
 template <int D>
 std::vector<RunResult> run_dim(const Scene& s, const std::vector<Forcing>& f) {
-  switch (s.kernel) {
-    case KernelType::CubicSpline:
-      return run<D, CubicSpline<D>>(s, f);
-    case KernelType::WendlandC2:
-      return run<D, WendlandC2<D>>(s, f);
-    case KernelType::Quintic:
-      return run<D, Quintic<D>>(s, f);
-  }
-  return {};
+  return with_kernel<D>(s.kernel, [&](auto kernel) { return run<D, typename decltype(kernel)::type>(s, f); });
 }
 
 // `poresph check`: the run's regime and cost, from a permeability estimate
@@ -1074,8 +1040,8 @@ void plan(const Scene& s, const Geometry& geometry) {
   const double rate = steps / seconds;
   std::printf("    dt = %.3g s (%s limit), %.3g particle-steps/s measured on %s\n", dt,
               to_string(static_cast<DtLimiter>(limiter)), rate * solver.particles().n, backend_description().c_str());
-  const double end_steps = s.t_end / dt;
-  std::printf("    to run.end_time = %.4g s: %.3g steps, about %.3g s wall\n", s.t_end, end_steps, end_steps / rate);
+  const double end_steps = s.end_time / dt;
+  std::printf("    to run.end_time = %.4g s: %.3g steps, about %.3g s wall\n", s.end_time, end_steps, end_steps / rate);
   if (s.steady_tolerance > 0 && g > 0 && k > 0) {
     // The transient decays with the Darcy-Brinkman time rho k / (mu porosity)
     // or the cell's slowest viscous mode 1 / (nu k_min^2), the longer.
@@ -1083,7 +1049,7 @@ void plan(const Scene& s, const Geometry& geometry) {
     for (int d = 0; d < D; ++d) longest = std::max(longest, s.box[d]);
     const double tau =
         std::max(s.rho0 * k / (s.mu * geo.porosity), longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu));
-    const double t_steady = std::min(s.t_end, tau * std::log(1 / s.steady_tolerance));
+    const double t_steady = std::min(s.end_time, tau * std::log(1 / s.steady_tolerance));
     std::printf(
         "    to steady state (run.steady_tolerance = %g): about %.3g s simulated (decay time %.3g s), "
         "%.3g steps, %.3g s wall\n",
@@ -1093,14 +1059,7 @@ void plan(const Scene& s, const Geometry& geometry) {
 
 template <int D>
 void plan_dim(const Scene& s, const Geometry& geometry) {
-  switch (s.kernel) {
-    case KernelType::CubicSpline:
-      return plan<D, CubicSpline<D>>(s, geometry);
-    case KernelType::WendlandC2:
-      return plan<D, WendlandC2<D>>(s, geometry);
-    case KernelType::Quintic:
-      return plan<D, Quintic<D>>(s, geometry);
-  }
+  with_kernel<D>(s.kernel, [&](auto kernel) { plan<D, typename decltype(kernel)::type>(s, geometry); });
 }
 
 }  // namespace

@@ -122,7 +122,7 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
   }
   OutputDir out(opt.output, opt.overwrite);
   for (SolverKind kind : solvers)
-    if (kind == SolverKind::Steady && !(base.fixed_particles && !base.convection))
+    if (kind == SolverKind::Steady && base.particles != ParticleMotion::Fixed)
       throw SceneError(opt.scene_file + ": key 'run.solver': steady needs numerics.particles = \"fixed\"");
   CsvWriter csv(out, "convergence.csv",
                 {"per_diameter", "spacing_m", "particles", "force_evaluations", "wall_time_s", "k_m2", "reference_m2",
@@ -135,11 +135,9 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
       s.solver = kind;
       const char* solver = kind == SolverKind::Steady ? "steady" : "march";
       s.dx = grain->diameter / n;
-      for (int d = 0; d < s.dim; ++d) s.box[d] = std::round(s.box[d] / s.dx) * s.dx;
-      for (auto& sp : s.solids)
-        if (sp.kind == SolidSpec::Sphere)
-          for (int d = 0; d < s.dim; ++d) sp.centre[d] *= s.box[d] / base.box[d];
-      validate_scene(s, opt.scene_file + " at per_diameter " + std::to_string(n));
+      const std::string origin = opt.scene_file + " at per_diameter " + std::to_string(n);
+      round_cell_to_spacing(s, origin);
+      validate_scene(s, origin);
       const RunOptions sub = sub_run(opt, std::string(solver) + "_D_over_dx_" + std::to_string(n));
       const RunResult r = run_scene(s, sub);
       if (r.exit_code != 0) {

@@ -57,9 +57,9 @@ auto light_weight(const Policy& policy) {
 // Reducers before 4.0 also join through volatile references (the CUDA
 // backend's shared-memory tree); 4.x dropped them.
 #if KOKKOS_VERSION < 40000
-#define POREPH_KOKKOS_VOLATILE_JOIN 1
+#define PORESPH_KOKKOS_VOLATILE_JOIN 1
 #else
-#define POREPH_KOKKOS_VOLATILE_JOIN 0
+#define PORESPH_KOKKOS_VOLATILE_JOIN 0
 #endif
 
 // Not a Kokkos difference but a compiler one: GCC does not inline the large
@@ -67,9 +67,9 @@ auto light_weight(const Policy& policy) {
 // accumulators in memory and costs about half the pair throughput on CPUs.
 // nvcc inlines device lambdas anyway, so the attribute is for host compilers.
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(__CUDACC__)
-#define POREPH_INLINE_LAMBDA __attribute__((always_inline))
+#define PORESPH_INLINE_LAMBDA __attribute__((always_inline))
 #else
-#define POREPH_INLINE_LAMBDA
+#define PORESPH_INLINE_LAMBDA
 #endif
 
 namespace compat {

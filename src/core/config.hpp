@@ -1,16 +1,16 @@
 #pragma once
 // The execution and memory space this build of poresph runs on, chosen at
-// configure time (POREPH_BACKEND); every kernel is a template on the space, so
+// configure time (PORESPH_BACKEND); every kernel is a template on the space, so
 // the same source serves Serial, OpenMP and CUDA.
 #include "core/compat.hpp"
 
 namespace poresph {
 
-#if defined(POREPH_BACKEND_SERIAL)
+#if defined(PORESPH_BACKEND_SERIAL)
 using ExecutionSpace = Kokkos::Serial;
-#elif defined(POREPH_BACKEND_OPENMP)
+#elif defined(PORESPH_BACKEND_OPENMP)
 using ExecutionSpace = Kokkos::OpenMP;
-#elif defined(POREPH_BACKEND_CUDA)
+#elif defined(PORESPH_BACKEND_CUDA)
 using ExecutionSpace = Kokkos::Cuda;
 #else
 using ExecutionSpace = Kokkos::DefaultExecutionSpace;
@@ -19,8 +19,8 @@ using MemorySpace = ExecutionSpace::memory_space;
 
 // poresph's version, "major.minor.patch".
 inline std::string version() {
-  return std::to_string(POREPH_VERSION_MAJOR) + "." + std::to_string(POREPH_VERSION_MINOR) + "." +
-         std::to_string(POREPH_VERSION_PATCH);
+  return std::to_string(PORESPH_VERSION_MAJOR) + "." + std::to_string(PORESPH_VERSION_MINOR) + "." +
+         std::to_string(PORESPH_VERSION_PATCH);
 }
 
 // One line naming the backend, its concurrency and the Kokkos version.

@@ -395,7 +395,7 @@ Geometry build_geometry(const Scene& s, double support) {
   if (s.image || r.grains == 0) r.specific_surface = face_surface(g, cell);
   // Solid points farther than the support (plus a spacing a moving fluid
   // particle may approach by) from every fluid point get no particle.
-  const double reach = support / s.dx + (s.fixed_particles ? 0.0 : 1.0);
+  const double reach = support / s.dx + (s.particles != ParticleMotion::Moving ? 0.0 : 1.0);
   const auto to_fluid = distance2(g, [&](long i) { return g.point[i] == GridPoint::Fluid; });
   for (long i = 0; i < g.size(); ++i) {
     if (g.point[i] == GridPoint::Fluid) {
@@ -433,7 +433,7 @@ double memory_estimate(const GeometryReport& r, const Scene& s, int fields) {
     return 4.0 * 1.125 * volume;
   };
   const double fixed = (s.dim == 3 ? 750.0 : 315.0) - list_bytes(2.6 * 1.1);
-  const double reach = kernel_support(s) * (1 + s.skin_ratio) / s.dx;
+  const double reach = kernel_support(s) * (1 + s.skin) / s.dx;
   const double per_particle = fixed + (s.neighbors == NeighborSearch::Verlet ? list_bytes(reach) : 0.0);
   const double steady = s.solver == SolverKind::Steady ? (2.0 * s.anderson_depth + 4) * (s.dim + 1) * 8.0 : 0.0;
   const double field = (2.0 * s.dim + 5) * 8.0;

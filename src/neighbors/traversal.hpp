@@ -5,8 +5,8 @@
 // a plain range over particles exists beside it for comparison.
 #include <string>
 
+#include "core/options.hpp"
 #include "neighbors/cell_list.hpp"
-#include "scene/options.hpp"
 
 namespace poresph {
 

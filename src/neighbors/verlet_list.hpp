@@ -40,7 +40,7 @@ struct VerletRow {
     const Vec<D> xi = load<D>(x, i);
     const int capacity = static_cast<int>(neighbors.extent(1));
     int k = 0;
-    cells.for_each_neighbor(cell, [&](const int j) POREPH_INLINE_LAMBDA {
+    cells.for_each_neighbor(cell, [&](const int j) PORESPH_INLINE_LAMBDA {
       if (j == i || !keep(i, j) || norm2(box.separation(xi, load<D>(x, j))) >= radius2) return;
       if (k < capacity) neighbors(i, k) = j;
       ++k;

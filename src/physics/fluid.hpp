@@ -1,7 +1,7 @@
 #pragma once
 // The fluid models as small device structs, kept apart from the loops.
+#include "core/options.hpp"
 #include "core/vec.hpp"
-#include "scene/options.hpp"
 
 namespace poresph {
 

@@ -5,7 +5,7 @@
 // and is written as a polynomial in q = r/h, so grad_factor has no 1/r
 // singularity. Normalisations from Monaghan (2005) and Dehnen & Aly (2012).
 #include "core/compat.hpp"
-#include "scene/options.hpp"
+#include "core/options.hpp"
 
 namespace poresph {
 

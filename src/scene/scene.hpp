@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/format.hpp"
+#include "core/options.hpp"
 #include "geometry/image.hpp"
-#include "scene/options.hpp"
 
 namespace poresph {
 
@@ -44,22 +44,15 @@ struct Scene {
   double c = 10.0;                            // sound speed at rho0 [m/s]
   bool sound_speed_auto = false;              // c chosen by auto_sound_speed (scene_file.hpp)
   std::array<double, 3> body_force{0, 0, 0};  // per unit mass [m/s^2]
-  // Initial velocity field: "rest" or "taylor_green" (2D, amplitude U0 [m/s]).
-  std::string initial = "rest";
+  // Initial velocity field (Taylor-Green: 2D, amplitude U0 [m/s]).
+  InitialField initial = InitialField::Rest;
   double initial_amplitude = 0.0;
 
   // Numerics
   KernelType kernel = KernelType::WendlandC2;
-  double h_ratio = 1.3;  // h / dx
+  double h_over_dx = 1.3;  // h / dx
   WallModel wall = WallModel::Dummy;
-  // Moving particles (Lagrangian, the paper's method) or particles fixed on the
-  // lattice, where only velocity and density evolve: the unsteady Stokes
-  // equations with artificial compressibility, for Re << 1 (the Darcy regime).
-  bool fixed_particles = false;
-  // With fixed particles: also the convective terms (u.grad) u and u.grad rho,
-  // that is the Navier-Stokes equations on the fixed lattice (Eulerian SPH),
-  // for flows where inertia matters (Re >~ 1).
-  bool convection = false;
+  ParticleMotion particles = ParticleMotion::Moving;
   // Grain particles: the lattice points inside the grain ("inside", the
   // paper's), or the closest shells of points whose volume best matches the
   // grain's ("matched").
@@ -70,16 +63,16 @@ struct Scene {
   // there and continued into the solid, DummyWallState).
   bool exact_surface = false;
   ViscosityForm viscosity = ViscosityForm::Morris;
-  double xi = 0.0;           // viscous constant (Cleary xi); 0 calibrates it on the lattice
-  double eta2_ratio = 0.01;  // eta^2 / h^2
-  double lj_strength = 0.0;  // paper walls: D [m^2/s^2]; 0 selects c^2
-  // dt = min(cfl h/(c+|v|max), visc_number h^2/nu, force_number sqrt(h/|a|max),
+  double viscous_constant = 0.0;    // Cleary's xi or Morris' factor; 0 calibrates it on the lattice
+  double eta2_over_h2 = 0.01;       // eta^2 / h^2
+  double repulsion_strength = 0.0;  // paper walls: D [m^2/s^2]; 0 selects c^2
+  // dt = min(cfl h/(c+|v|max), viscous_number h^2/nu, force_number sqrt(h/|a|max),
   //          damping_number (nu h^2/c^4)^(1/3));
-  // visc_number 0 selects 0.0625 (Morris) or 0.0625/3 (Cleary). Each factor
+  // viscous_number 0 selects 0.0625 (Morris) or 0.0625/3 (Cleary). Each factor
   // is at most half of its measured limit (docs/stability.md).
-  double cfl = 0.2, visc_number = 0.0, force_number = 0.03, damping_number = 0.7;
+  double cfl = 0.2, viscous_number = 0.0, force_number = 0.03, damping_number = 0.7;
   double density_bound = 0.05;  // stop when max |rho/rho0 - 1| exceeds it
-  double skin_ratio = 0.1;      // neighbour skin / support radius
+  double skin = 0.1;            // neighbour skin / support radius
   bool reorder = true;          // sort particles by cell at each rebuild
   Traversal traversal = Traversal::Team;
   NeighborSearch neighbors = NeighborSearch::Verlet;
@@ -95,17 +88,17 @@ struct Scene {
   bool side_by_side = true;  // steady solver: several forcings solved together, sharing force passes
   int pseudo_steps = 1;
   double pseudo_sound_speed = 0.0;        // c' [m/s]; 0: nu pi / (longest cell side)
-  double t_end = 0.0;                     // simulated time [s]
+  double end_time = 0.0;                  // simulated time [s]
   long max_steps = 0;                     // 0: no step limit
   int guard_interval = 20;                // steps between checks for fluid inside solids
   double checkpoint_interval = 0.0;       // simulated time between checkpoints [s]; 0: none
   double checkpoint_wall_interval = 0.0;  // wall-clock time between checkpoints [s]; 0: none
   // Stop at steady state of the superficial velocity along the forcing:
-  // relative tolerance (0: run to t_end), window [s] (0: adaptive, from the
+  // relative tolerance (0: run to end_time), window [s] (0: adaptive, from the
   // cell's viscous time and the fitted time constant), method.
   double steady_tolerance = 0.0;
   double steady_window = 0.0;
-  std::string steady_method = "fit";  // "fit" (exponential extrapolation) or "plain"
+  SteadyMethod steady_method = SteadyMethod::Fit;
 
   // Output
   double sample_interval = 0.0;    // time-series row every this many s; 0: 200 rows per run, 5 per window

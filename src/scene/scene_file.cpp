@@ -461,6 +461,11 @@ const char* to_string(KernelType k) {
 }
 const char* to_string(WallModel w) { return w == WallModel::Dummy ? "dummy" : "paper"; }
 const char* to_string(ViscosityForm v) { return v == ViscosityForm::Morris ? "morris" : "cleary"; }
+const char* to_string(ParticleMotion m) {
+  return m == ParticleMotion::Moving ? "moving" : m == ParticleMotion::Fixed ? "fixed" : "eulerian";
+}
+const char* to_string(InitialField f) { return f == InitialField::Rest ? "rest" : "taylor_green"; }
+const char* to_string(SteadyMethod m) { return m == SteadyMethod::Fit ? "fit" : "plain"; }
 
 namespace {
 
@@ -674,15 +679,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.dx = diameter / k;
     // Round the cell to whole spacings when it was derived from a solid
     // fraction, and refuse a rounding that changes the fraction by over 1 %.
-    if (fraction) {
-      const double before = s.box[0];
-      for (int d = 0; d < s.dim; ++d) s.box[d] = std::round(s.box[d] / s.dx) * s.dx;
-      const double changed = std::pow(before / s.box[0], s.dim) - 1;
-      if (std::abs(changed) > 0.01)
-        r.error("resolution.per_diameter", "a cell of whole spacings (" + format_number(s.box[0]) +
-                                               " m) changes the solid fraction by " + format_number(100 * changed) +
-                                               " %; give resolution.spacing instead");
-    }
+    if (fraction) round_cell_to_spacing(s, path);
     for (auto& g : s.solids)
       if (g.kind == SolidSpec::Sphere && grains.size() == 1 && !grains[0].second)
         for (int d = 0; d < s.dim; ++d) g.centre[d] = 0.5 * s.box[d];
@@ -734,10 +731,12 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (c && !auto_c) s.c = positive(c, "fluid.sound_speed");
   if (vmax) s.c = 10.0 * positive(vmax, "fluid.max_velocity");
   if (auto n = get("fluid", "initial"))
-    s.initial = r.choice(n, "fluid.initial",
-                         std::map<std::string, std::string>{{"rest", "rest"}, {"taylor_green", "taylor_green"}});
+    s.initial = r.choice(
+        n, "fluid.initial",
+        std::map<std::string, InitialField>{{"rest", InitialField::Rest}, {"taylor_green", InitialField::TaylorGreen}});
   if (auto n = get("fluid", "initial_amplitude")) s.initial_amplitude = r.number(n, "fluid.initial_amplitude");
-  if (s.initial == "taylor_green" && s.dim != 2) r.error("fluid.initial", "taylor_green needs scene.dimension = 2");
+  if (s.initial == InitialField::TaylorGreen && s.dim != 2)
+    r.error("fluid.initial", "taylor_green needs scene.dimension = 2");
   if (auto n = get("forcing", "body_force")) s.body_force = r.vector(n, "forcing.body_force", s.dim);
 
   if (auto n = get("numerics", "kernel"))
@@ -745,15 +744,15 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
                         std::map<std::string, KernelType>{{"cubic_spline", KernelType::CubicSpline},
                                                           {"wendland_c2", KernelType::WendlandC2},
                                                           {"quintic", KernelType::Quintic}});
-  if (auto n = get("numerics", "h_over_dx")) s.h_ratio = positive(n, "numerics.h_over_dx");
+  if (auto n = get("numerics", "h_over_dx")) s.h_over_dx = positive(n, "numerics.h_over_dx");
   if (auto n = get("numerics", "wall_model"))
     s.wall = r.choice(n, "numerics.wall_model",
                       std::map<std::string, WallModel>{{"dummy", WallModel::Dummy}, {"paper", WallModel::Paper}});
   if (auto n = get("numerics", "particles")) {
-    const int mode =
-        r.choice(n, "numerics.particles", std::map<std::string, int>{{"moving", 0}, {"fixed", 1}, {"eulerian", 2}});
-    s.fixed_particles = mode > 0;
-    s.convection = mode == 2;
+    s.particles = r.choice(n, "numerics.particles",
+                           std::map<std::string, ParticleMotion>{{"moving", ParticleMotion::Moving},
+                                                                 {"fixed", ParticleMotion::Fixed},
+                                                                 {"eulerian", ParticleMotion::Eulerian}});
   }
   if (auto n = get("numerics", "grain_volume"))
     s.matched_grain_volume =
@@ -772,17 +771,17 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
             "exact puts the no-slip at the true surface: needs numerics.grain_volume = "
             "\"inside\" (every lattice point inside a grain solid)");
   if (s.exact_surface) s.matched_grain_volume = false;
-  if (auto n = get("numerics", "viscous_constant")) s.xi = positive(n, "numerics.viscous_constant");
-  if (auto n = get("numerics", "eta2_over_h2")) s.eta2_ratio = positive(n, "numerics.eta2_over_h2");
-  if (auto n = get("numerics", "repulsion_strength")) s.lj_strength = positive(n, "numerics.repulsion_strength");
+  if (auto n = get("numerics", "viscous_constant")) s.viscous_constant = positive(n, "numerics.viscous_constant");
+  if (auto n = get("numerics", "eta2_over_h2")) s.eta2_over_h2 = positive(n, "numerics.eta2_over_h2");
+  if (auto n = get("numerics", "repulsion_strength")) s.repulsion_strength = positive(n, "numerics.repulsion_strength");
   if (auto n = get("numerics", "cfl")) s.cfl = positive(n, "numerics.cfl");
-  if (auto n = get("numerics", "viscous_number")) s.visc_number = positive(n, "numerics.viscous_number");
+  if (auto n = get("numerics", "viscous_number")) s.viscous_number = positive(n, "numerics.viscous_number");
   if (auto n = get("numerics", "force_number")) s.force_number = positive(n, "numerics.force_number");
   if (auto n = get("numerics", "damping_number")) s.damping_number = positive(n, "numerics.damping_number");
   if (auto n = get("numerics", "density_bound")) s.density_bound = positive(n, "numerics.density_bound");
   if (auto n = get("numerics", "skin")) {
-    s.skin_ratio = r.number(n, "numerics.skin");
-    if (s.skin_ratio < 0) r.error("numerics.skin", "expected a value >= 0");
+    s.skin = r.number(n, "numerics.skin");
+    if (s.skin < 0) r.error("numerics.skin", "expected a value >= 0");
   }
   if (auto n = get("numerics", "reorder")) s.reorder = r.boolean(n, "numerics.reorder");
   if (auto n = get("numerics", "side_by_side")) s.side_by_side = r.boolean(n, "numerics.side_by_side");
@@ -798,13 +797,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.solver =
         r.choice(n, "run.solver",
                  std::map<std::string, SolverKind>{{"march", SolverKind::March}, {"steady", SolverKind::Steady}});
-  if (s.solver == SolverKind::Steady && !(s.fixed_particles && !s.convection))
+  if (s.solver == SolverKind::Steady && s.particles != ParticleMotion::Fixed)
     r.error("run.solver",
             "steady needs numerics.particles = \"fixed\" (the steady state of moving or Eulerian "
             "particles is not a fixed point of the marching)");
   const auto* end = get("run", "end_time");
   if (!end && s.solver == SolverKind::March) r.error("run.end_time", "missing (expected the simulated time in s)");
-  if (end) s.t_end = positive(end, "run.end_time");
+  if (end) s.end_time = positive(end, "run.end_time");
   if (auto n = get("run", "residual_tolerance")) s.residual_tolerance = positive(n, "run.residual_tolerance");
   if (auto n = get("run", "max_iterations")) {
     s.max_iterations = r.integer(n, "run.max_iterations");
@@ -835,7 +834,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto n = get("run", "steady_window")) s.steady_window = positive(n, "run.steady_window");
   if (auto n = get("run", "steady_method"))
     s.steady_method =
-        r.choice(n, "run.steady_method", std::map<std::string, std::string>{{"fit", "fit"}, {"plain", "plain"}});
+        r.choice(n, "run.steady_method",
+                 std::map<std::string, SteadyMethod>{{"fit", SteadyMethod::Fit}, {"plain", SteadyMethod::Plain}});
   if (auto n = get("run", "checkpoint_interval")) {
     s.checkpoint_interval = positive(n, "run.checkpoint_interval");
     if (s.solver == SolverKind::Steady)
@@ -851,7 +851,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 
   if (has_image) read_image_table(s, r, table("image"));
   if (auto_c) {
-    if (!s.fixed_particles) r.error("fluid.sound_speed", "auto needs numerics.particles = \"fixed\" or \"eulerian\"");
+    if (s.particles == ParticleMotion::Moving)
+      r.error("fluid.sound_speed", "auto needs numerics.particles = \"fixed\" or \"eulerian\"");
     s.c = auto_sound_speed(s);
     s.sound_speed_auto = true;
     if (!(s.c > 0))
@@ -875,6 +876,22 @@ double auto_sound_speed(const Scene& s) {
   return std::sqrt(std::max({V * V, nu * V / L, std::sqrt(F2) * L}) / auto_density_variation);
 }
 
+void round_cell_to_spacing(Scene& s, const std::string& origin) {
+  std::array<double, 3> before = s.box;
+  double changed = 1;
+  for (int d = 0; d < s.dim; ++d) {
+    s.box[d] = std::round(s.box[d] / s.dx) * s.dx;
+    changed *= before[d] / s.box[d];
+  }
+  if (std::abs(changed - 1) > 0.01)
+    throw SceneError(origin + ": key 'resolution.per_diameter': a cell of whole spacings (" + format_number(s.box[0]) +
+                     " m) changes the solid fraction by " + format_number(100 * (changed - 1)) +
+                     " %; give resolution.spacing instead");
+  for (auto& g : s.solids)
+    if (g.kind == SolidSpec::Sphere)
+      for (int d = 0; d < s.dim; ++d) g.centre[d] *= s.box[d] / before[d];
+}
+
 void validate_scene(const Scene& s, const std::string& origin) {
   auto error = [&](const std::string& key, const std::string& what) {
     throw SceneError(origin + ": key '" + key + "': " + what);
@@ -883,7 +900,7 @@ void validate_scene(const Scene& s, const std::string& origin) {
   // Between one spacing (no neighbour) and 8 (thousands of neighbours each).
   if (!(support > s.dx) || support > 8 * s.dx)
     error("numerics.h_over_dx", "the kernel support is " + format_number(support / s.dx) +
-                                    " spacings; expected 1 to 8 (h_over_dx " + format_number(s.h_ratio) + ")");
+                                    " spacings; expected 1 to 8 (h_over_dx " + format_number(s.h_over_dx) + ")");
   for (int d = 0; d < s.dim; ++d) {
     const double cells = s.box[d] / s.dx;
     if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
@@ -913,10 +930,10 @@ void validate_scene(const Scene& s, const std::string& origin) {
                                                       " m that dummy walls need");
     }
   }
-  if (s.initial == "taylor_green" && s.dim != 2) error("fluid.initial", "taylor_green needs dimension 2");
+  if (s.initial == InitialField::TaylorGreen && s.dim != 2) error("fluid.initial", "taylor_green needs dimension 2");
 }
 
-double kernel_support(const Scene& s) { return (s.kernel == KernelType::Quintic ? 3.0 : 2.0) * s.h_ratio * s.dx; }
+double kernel_support(const Scene& s) { return (s.kernel == KernelType::Quintic ? 3.0 : 2.0) * s.h_over_dx * s.dx; }
 
 std::string scene_key_reference() {
   std::ostringstream out;

@@ -25,6 +25,11 @@ std::string scene_key_reference();
 // naming `origin` (the file) and the offending key.
 void validate_scene(const Scene& scene, const std::string& origin);
 
+// Rounds the cell to whole spacings of scene.dx (the lattice fills it) and
+// moves the grains with it; throws SceneError naming `origin` and key
+// resolution.per_diameter when that changes the solid fraction by over 1 %.
+void round_cell_to_spacing(Scene& scene, const std::string& origin);
+
 // fluid.sound_speed = "auto": the relative density variation it aims at, and
 // Morris et al.'s c for it from the scene's forcing, cell and wall speeds [m/s].
 constexpr double auto_density_variation = 1e-3;
@@ -36,5 +41,8 @@ double kernel_support(const Scene& scene);
 const char* to_string(KernelType k);
 const char* to_string(WallModel w);
 const char* to_string(ViscosityForm v);
+const char* to_string(ParticleMotion m);
+const char* to_string(InitialField f);
+const char* to_string(SteadyMethod m);
 
 }  // namespace poresph

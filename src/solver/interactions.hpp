@@ -5,27 +5,10 @@
 #include "core/particles.hpp"
 #include "geometry/shapes.hpp"
 #include "neighbors/cell_list.hpp"
-#include "physics/fluid.hpp"
-#include "physics/smoothing_kernels.hpp"
+#include "physics/sph_model.hpp"
 #include "scene/scene.hpp"
 
 namespace poresph {
-
-template <int D, class Kernel>
-struct SphModel {
-  PeriodicBox<D> box;
-  Kernel kernel;
-  TaitEOS eos;
-  Viscosity<D> viscosity;
-  RepulsiveWall<D> repulsion;
-  WallModel wall;
-  double mass;      // per particle [kg]
-  double support2;  // (support radius)^2 [m^2]
-  bool convection;  // fixed particles: add -(u.grad) u and -u.grad rho
-  // Exact walls: solid particles deeper than this [m] continue the fluid's
-  // profile linearly, shallower ones quadratically (DummyWallState).
-  double fit_depth;
-};
 
 // Which pairs the Verlet list keeps: every neighbour of a fluid particle, and
 // the fluid neighbours of a solid one when the wall state needs them.
@@ -77,7 +60,7 @@ struct DensityMomentum {
       acc[k] = Vec<D>::zero();
       drho[k] = 0.0;
     }
-    nbrs.for_each_neighbor_of(i, cell, [&](const int j) POREPH_INLINE_LAMBDA {
+    nbrs.for_each_neighbor_of(i, cell, [&](const int j) PORESPH_INLINE_LAMBDA {
       if (j == i) return;
       const Vec<D> r = model.box.separation(xi, load<D>(p.x, j));
       const double r2 = norm2(r);
@@ -100,22 +83,24 @@ struct DensityMomentum {
           acc[k] -= c * vj;
           drho[k] -= c * (u.rho(j) - model.eos.rho0);
         }
-        if (fluid_j) {
-          drho[k] += model.mass * dot(vij, r) * f;
+        if (fluid_j || dummy_j) {
+          if (fluid_j) {
+            drho[k] += model.mass * dot(vij, r) * f;
+          } else {
+            // Dummy particles: extrapolated pressure and mirrored velocity in
+            // the momentum equation, the wall's own velocity in the continuity
+            // equation, plus this particle's share of the dummy's compression
+            // (DummyWallState).
+            drho[k] += model.mass * dot(vi[k] - wall_j, r) * f;
+            drho[k] += w_j * u.drho(j);
+          }
           acc[k] -= (model.mass * (pi_rho2[k] + u.p_over_rho2(j)) * f) * r;
           acc[k] += model.viscosity.accel(model.mass, inv_rhoi[k], inv_rhoj, vij, r, r2, f);
-        } else if (model.wall == WallModel::Paper) {
-          // No pressure term and no density coupling: repulsion plus no-slip shear.
+        } else {
+          // Paper walls: no pressure term and no density coupling, repulsion
+          // plus no-slip shear.
           acc[k] += model.viscosity.accel(model.mass, inv_rhoi[k], inv_rhoj, vij, r, r2, f);
           acc[k] += repulsion_j;
-        } else {
-          // Dummy particles: extrapolated pressure and mirrored velocity in the
-          // momentum equation, the wall's own velocity in the continuity equation,
-          // plus this particle's share of the dummy's compression (DummyWallState).
-          drho[k] += model.mass * dot(vi[k] - wall_j, r) * f;
-          drho[k] += w_j * u.drho(j);
-          acc[k] -= (model.mass * (pi_rho2[k] + u.p_over_rho2(j)) * f) * r;
-          acc[k] += model.viscosity.accel(model.mass, inv_rhoi[k], inv_rhoj, vij, r, r2, f);
         }
       }
     });
@@ -172,7 +157,7 @@ struct DummyWallState {
       sum_pw[k] = flux[k] = 0.0;
       sum_rho_r_w[k] = sum_v_w[k] = su1[k] = su2[k] = Vec<D>::zero();
     }
-    nbrs.for_each_neighbor_of(i, cell, [&](const int j) POREPH_INLINE_LAMBDA {
+    nbrs.for_each_neighbor_of(i, cell, [&](const int j) PORESPH_INLINE_LAMBDA {
       if (p.type(j) != Fluid) return;
       const Vec<D> r = model.box.separation(xi, load<D>(p.x, j));
       const double r2 = norm2(r);

@@ -93,7 +93,7 @@ class Solver {
   // The adaptive time-step rule of this scene.
   TimeStepRule time_step_rule() const;
   double viscous_number() const {
-    if (scene_.visc_number > 0.0) return scene_.visc_number;
+    if (scene_.viscous_number > 0.0) return scene_.viscous_number;
     // Half of the measured stability limits (cases/stress/stability_map.py:
     // 0.165 Morris, 0.050 Cleary, whose grad div v term triples the
     // diffusivity of compression modes).

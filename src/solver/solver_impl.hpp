@@ -47,25 +47,26 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
     : scene_(scene),
       space_(space),
       model_{make_box<D>(scene),
-             Kernel(scene.h_ratio * scene.dx),
+             Kernel(scene.h_over_dx * scene.dx),
              TaitEOS(scene.rho0, scene.c),
              Viscosity<D>{},
              RepulsiveWall<D>{},
              scene.wall,
              0.0,
              0.0,
-             scene.fixed_particles && scene.convection,
+             scene.particles == ParticleMotion::Eulerian,
              scene.dx} {
   const double h = model_.kernel.h;
-  const double eta2 = scene.eta2_ratio * h * h;
+  const double eta2 = scene.eta2_over_h2 * h * h;
   // Viscous constant: xi for the Cleary form, a unit factor for Morris. By
   // default it is calibrated on the particle lattice (docs/method.md) so that a
   // shear flow u_x(y) feels exactly mu u'' on the initial lattice; the
   // continuum values are xi = d + 2 and 1.
-  const double visc_factor =
-      scene.xi > 0.0 ? scene.xi : viscous_lattice_constant<D>(model_.kernel, scene.dx, scene.viscosity, eta2);
+  const double visc_factor = scene.viscous_constant > 0.0
+                                 ? scene.viscous_constant
+                                 : viscous_lattice_constant<D>(model_.kernel, scene.dx, scene.viscosity, eta2);
   model_.viscosity = {scene.viscosity, 2.0 * visc_factor * scene.mu, eta2};
-  model_.repulsion = {scene.lj_strength > 0.0 ? scene.lj_strength : scene.c * scene.c, scene.dx};
+  model_.repulsion = {scene.repulsion_strength > 0.0 ? scene.repulsion_strength : scene.c * scene.c, scene.dx};
   model_.mass = scene.rho0 * std::pow(scene.dx, D);
   model_.support2 = support() * support();
   for (int d = 0; d < D; ++d) g_[d] = scene.body_force[d];
@@ -89,7 +90,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
   if (!scene.image)
     for (const auto& sp : scene.solids) solids.push_back(make_shape<D>(sp));
   const bool exact = scene.exact_surface && scene.wall == WallModel::Dummy && !solids.empty();
-  const bool taylor_green = scene.initial == "taylor_green";
+  const bool taylor_green = scene.initial == InitialField::TaylorGreen;
   const double U = scene.initial_amplitude, k0 = 2.0 * compat::pi / scene.box[0], k1 = 2.0 * compat::pi / scene.box[1];
   for (int i = 0; i < n; ++i) {
     Vec<D> vi = lat.velocity[i];
@@ -129,7 +130,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
   Kokkos::parallel_for("poresph::derive_state", Kokkos::RangePolicy<ExecSpace>(space_, 0, n),
                        DeriveState<D, memory_space>{p_});
 
-  guarded_ = !scene.fixed_particles && !solids.empty();
+  guarded_ = scene.particles == ParticleMotion::Moving && !solids.empty();
   const std::size_t held = guarded_ || exact ? solids.size() : 0;
   shapes_ = Kokkos::View<Shape<D>*, memory_space>("poresph::shapes", held);
   auto shapes = Kokkos::create_mirror_view(shapes_);
@@ -141,7 +142,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
   stats_ = Kokkos::View<StepStats, memory_space>("poresph::step_stats");
   inside_ = Kokkos::View<int, memory_space>("poresph::guard_inside");
 
-  skin_ = scene.skin_ratio * support();
+  skin_ = scene.skin * support();
   cells_ = std::make_unique<CellList<D, ExecSpace>>(model_.box, support() + skin_);
   rebuild_neighbors();
   evaluate_forces();
@@ -247,7 +248,7 @@ TimeStepRule Solver<D, Kernel, ExecSpace>::time_step_rule() const {
 template <int D, class Kernel, class ExecSpace>
 void Solver<D, Kernel, ExecSpace>::enqueue_step(double t_stop) {
   using Range = Kokkos::RangePolicy<ExecSpace>;
-  const bool moving = !scene_.fixed_particles;
+  const bool moving = scene_.particles == ParticleMotion::Moving;
   Kokkos::parallel_for("poresph::begin_step", Range(space_, 0, 1),
                        BeginStep<memory_space>{state_, time_step_rule(), t_stop, 0.5 * skin_, moving});
   Kokkos::parallel_for("poresph::predict", compat::light_weight(Range(space_, 0, p_.n)),
@@ -279,7 +280,8 @@ long Solver<D, Kernel, ExecSpace>::batch_size(double t_stop) const {
   // One spare step for a shrinking dt: a step past t_stop is an empty launch.
   double n = std::ceil((t_stop - s.time) / dt) + 1;
   // Each step drifts by at most dt v_max: stop near the rebuild.
-  if (!scene_.fixed_particles && v_max > 0.0) n = std::min(n, std::ceil((0.5 * skin_ - s.drift) / (dt * v_max)) + 1);
+  if (scene_.particles == ParticleMotion::Moving && v_max > 0.0)
+    n = std::min(n, std::ceil((0.5 * skin_ - s.drift) / (dt * v_max)) + 1);
   return static_cast<long>(std::max(1.0, std::min(n, longest)));
 }
 

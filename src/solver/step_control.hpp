@@ -53,7 +53,7 @@ struct StepStatsMax {
     if (src.non_finite > dest.non_finite) dest.non_finite = src.non_finite;
   }
   KOKKOS_INLINE_FUNCTION void join(value_type& dest, const value_type& src) const { fold(dest, src); }
-#if POREPH_KOKKOS_VOLATILE_JOIN
+#if PORESPH_KOKKOS_VOLATILE_JOIN
   KOKKOS_INLINE_FUNCTION void join(volatile value_type& dest, const volatile value_type& src) const { fold(dest, src); }
 #endif
   KOKKOS_INLINE_FUNCTION void init(value_type& v) const { v.v2 = v.a2 = v.density_deviation = v.non_finite = 0.0; }
@@ -74,7 +74,7 @@ struct StepStatsMax {
 // low viscosity it needs a smaller step than the CFL condition gives.
 struct TimeStepRule {
   double h, c, cfl, force_number;
-  double viscous_dt;  // visc_number h^2 / nu [s]
+  double viscous_dt;  // viscous_number h^2 / nu [s]
   double damping_dt;  // damping_number (nu h^2 / c^4)^(1/3) [s]
   KOKKOS_INLINE_FUNCTION double operator()(double v_max, double a_max, int& limiter) const {
     const double acoustic = cfl * h / (c + v_max);

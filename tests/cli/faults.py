@@ -4,7 +4,7 @@ into one output directory, --overwrite, a full disk, SIGINT/SIGTERM, JSON
 that must parse, checkpoint and restart. Each check prints what it measured;
 exit 1 on a failure.
 
-usage: faults.py POREPH WORKDIR TEST
+usage: faults.py PORESPH WORKDIR TEST
 TEST is one of: options, directory, disk, signals, json, restart.
 """
 import glob

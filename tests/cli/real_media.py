@@ -2,7 +2,7 @@
 """Real media: grain files, lattice presets and voxel images, and the
 permeability tensor, run through the real executable.
 
-    real_media.py POREPH_EXE WORKDIR TEST
+    real_media.py PORESPH_EXE WORKDIR TEST
 
 TEST is one of: readers, malformed, supercell, symmetry, exact, percolation,
 boundaries, scale, packing.

@@ -1,7 +1,7 @@
 """The steady solver's answer is the marching's: runs a case both ways with
 the real executable and compares k.
 
-usage: steady_vs_march.py POREPH CASE OUT [--set key=value ...]
+usage: steady_vs_march.py PORESPH CASE OUT [--set key=value ...]
 
 The marching runs to a steady tolerance of 1e-5 (its exponential fit's
 extrapolation), the steady solver with the case's own tolerances; the test

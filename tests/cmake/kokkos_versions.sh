@@ -16,8 +16,8 @@ configure() {  # VERSION -> configure log in $work/VERSION.log, exit status
   local v=$1
   cp -r "$prefix" "$work/kokkos-$v"
   sed -i "s/\"$installed\"/\"$v\"/g" "$work/kokkos-$v/$rel/KokkosConfigVersion.cmake"
-  cmake -S "$src" -B "$work/build-$v" -DPOREPH_BACKEND="$backend" -DKokkos_ROOT="$work/kokkos-$v" \
-    -DPOREPH_PROVIDE_KOKKOS=OFF -DPOREPH_BUILD_TESTS=OFF -DPOREPH_BUILD_PERF=OFF >"$work/$v.log" 2>&1
+  cmake -S "$src" -B "$work/build-$v" -DPORESPH_BACKEND="$backend" -DKokkos_ROOT="$work/kokkos-$v" \
+    -DPORESPH_PROVIDE_KOKKOS=OFF -DPORESPH_BUILD_TESTS=OFF -DPORESPH_BUILD_PERF=OFF >"$work/$v.log" 2>&1
 }
 
 if ! configure 4.6.01 || ! grep -q "poresph: Kokkos 4.6.01 at $work/kokkos-4.6.01" "$work/4.6.01.log"; then

@@ -14,5 +14,16 @@ enum class NeighborSearch { Verlet, Cells };
 // How a run reaches its answer: marching in time, or (fixed particles) the
 // steady state solved directly.
 enum class SolverKind { March, Steady };
+// Moving particles (Lagrangian, the paper's method); particles fixed on the
+// lattice, where only velocity and density evolve (the unsteady Stokes
+// equations with artificial compressibility, for Re << 1, the Darcy
+// regime); or fixed with the convective terms (u.grad) u and u.grad rho too
+// (Eulerian SPH: the Navier-Stokes equations on the lattice, for Re >~ 1).
+enum class ParticleMotion { Moving, Fixed, Eulerian };
+// The initial fluid velocity: at rest, or the 2D Taylor-Green vortex.
+enum class InitialField { Rest, TaylorGreen };
+// The marching's steady-state test: an exponential fit extrapolated to
+// U_inf, or two consecutive window means.
+enum class SteadyMethod { Fit, Plain };
 
 }  // namespace poresph

@@ -1,0 +1,28 @@
+#pragma once
+// The physics of one SPH run as a small device struct: the periodic box, the
+// kernel, the equation of state, the viscosity and wall models and the
+// particle mass, which the pair kernels (solver/interactions.hpp) apply.
+#include "core/box.hpp"
+#include "core/options.hpp"
+#include "physics/fluid.hpp"
+#include "physics/smoothing_kernels.hpp"
+
+namespace poresph {
+
+template <int D, class Kernel>
+struct SphModel {
+  PeriodicBox<D> box;
+  Kernel kernel;
+  TaitEOS eos;
+  Viscosity<D> viscosity;
+  RepulsiveWall<D> repulsion;
+  WallModel wall;
+  double mass;      // per particle [kg]
+  double support2;  // (support radius)^2 [m^2]
+  bool convection;  // fixed particles: add -(u.grad) u and -u.grad rho
+  // Exact walls: solid particles deeper than this [m] continue the fluid's
+  // profile linearly, shallower ones quadratically (DummyWallState).
+  double fit_depth;
+};
+
+}  // namespace poresph

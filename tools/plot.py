@@ -71,8 +71,9 @@ def timeseries(run, out):
         fit = info.get("steady_fit")
         if fit:
             # The fit is of U_s along the body force.
+            converged = "" if info["status"] == "steady" else " (not converged)"
             a.axhline(fit["u_inf_m_per_s"], color="k", ls="-.", lw=0.8,
-                      label=f"extrapolated $U_\\infty$ = {fit['u_inf_m_per_s']:.4g} m/s")
+                      label=f"extrapolated $U_\\infty$ = {fit['u_inf_m_per_s']:.4g} m/s{converged}")
         if info["status"] == "steady":
             for ax in (a, b):
                 ax.axvline(t[-1], color="gray", ls=":", lw=1)

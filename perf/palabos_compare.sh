@@ -37,7 +37,7 @@ for spec in "0.2 16 16" "0.2 32 24" "0.5236 32 32" "0.5236 64 32"; do
 import json, sys
 r = json.load(open(sys.argv[1]))
 k = r["permeability"]
-d = r["scene"]["solids"][0]["diameter_m"]
+d = r["scene"]["grain"][0]["diameter"]
 exact = float(sys.argv[6]) / d**2
 def first_within(rows, tol):  # time after which |error| stays below tol
     t = None

@@ -15,7 +15,7 @@ row() {  # case per_diameter
   python3 - "$dir/result.json" "$2" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1])); s = r["steady_solver"]; k = r["permeability"]
-print(f"| {r['scene']['name']} | {sys.argv[2]} | {r['particles']['fluid'] + r['particles']['solid']} | "
+print(f"| {r['scene']['scene']['name']} | {sys.argv[2]} | {r['particles']['fluid'] + r['particles']['solid']} | "
       f"{s['force_evaluations']} | {s['relative_residual']:.1e} | {r['wall_time_s']:.2f} | {100 * k['relative_error']:+.2f} % |")
 PY
 }

@@ -1,6 +1,7 @@
 string(TOUPPER "${PORESPH_BACKEND}" _backend)
 
 add_library(poresph_lib
+  analysis/permeability.cpp
   analysis/references.cpp
   analysis/steady_state.cpp
   geometry/grains.cpp
@@ -24,17 +25,17 @@ target_include_directories(poresph_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 target_compile_definitions(poresph_lib PUBLIC PORESPH_BACKEND_${_backend} PORESPH_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
                                               PORESPH_VERSION_MINOR=${PROJECT_VERSION_MINOR}
                                               PORESPH_VERSION_PATCH=${PROJECT_VERSION_PATCH})
-target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus HDF5::HDF5 TIFF::TIFF)
+target_link_libraries(poresph_lib PUBLIC Kokkos::kokkos Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus HDF5::HDF5 TIFF::TIFF)
 target_compile_options(poresph_lib PRIVATE -Wall -Wextra)
 
-add_executable(poresph app/main.cpp app/run.cpp app/workflows.cpp)
+add_executable(poresph app/main.cpp app/report.cpp app/run.cpp app/workflows.cpp)
 target_link_libraries(poresph PRIVATE poresph::poresph CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(poresph PRIVATE -Wall -Wextra)
 
 # Host-only sources (no Kokkos): with Kokkos' nvcc_wrapper they are compiled
 # by the host compiler alone, which toml++ needs.
 if(_backend STREQUAL "CUDA")
-  set_source_files_properties(scene/scene_file.cpp io/output.cpp io/hdf5_image.cpp analysis/references.cpp analysis/steady_state.cpp
+  set_source_files_properties(scene/scene_file.cpp io/output.cpp io/hdf5_image.cpp analysis/permeability.cpp analysis/references.cpp analysis/steady_state.cpp
                               geometry/grains.cpp geometry/image.cpp geometry/pore_grid.cpp app/workflows.cpp
                               PROPERTIES COMPILE_OPTIONS --host-only)
 endif()

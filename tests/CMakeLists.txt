@@ -201,7 +201,7 @@ add_test(NAME ${PORESPH_BACKEND}.cli.steady_window_from_physics
                  --set run.end_time=5 --set run.steady_tolerance=0.002 -o ${RUNS}/steady_window --overwrite --quiet)
 set_tests_properties(${PORESPH_BACKEND}.cli.steady_window_from_physics PROPERTIES FIXTURES_SETUP steady_window)
 add_test(NAME ${PORESPH_BACKEND}.cli.steady_window_stop
-         COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'/result.json')); t=r['simulated_time_s']; print('stopped at t = %.3f s, window %.4f s' % (t, r['scene']['steady_window_s'])); sys.exit(not (r['status']=='steady' and t < 0.3))" ${RUNS}/steady_window)
+         COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'/result.json')); t=r['simulated_time_s']; print('stopped at t = %.3f s, window %.4f s' % (t, r['scene']['run']['steady_window'])); sys.exit(not (r['status']=='steady' and t < 0.3))" ${RUNS}/steady_window)
 set_tests_properties(${PORESPH_BACKEND}.cli.steady_window_stop PROPERTIES FIXTURES_REQUIRED steady_window)
 # A run driven unstable (all four dt factors far too large) stops with exit 3,
 # a one-line diagnosis and a final snapshot of the failing state.

@@ -20,7 +20,7 @@ inline Scene channel(int dim, int across, WallModel wall, KernelType kernel, dou
   s.dx = 1e-3 / across;
   s.kernel = kernel;
   s.h_over_dx = h_over_dx;
-  s.wall = wall;
+  s.wall_model = wall;
   s.rho0 = 1000.0;
   s.mu = nu * s.rho0;
   const double L = across * s.dx;

@@ -102,16 +102,16 @@ TEST(LinearModes, DummyWallsDoNotFeedAcousticModesAtLowViscosity) {
   // handed their compression back to the fluid (DummyWallState), a 2.8 kHz
   // mode grew at 177 /s here (97 /s with the "inside" grain, 25.5 /s at 8
   // per diameter).
-  for (const bool matched : {true, false}) {
+  for (const GrainVolume volume : {GrainVolume::Matched, GrainVolume::Inside}) {
     Scene s = poresph::testing::fixed_grain_2d();
     s.dx = 0.004 / 6;
     s.mu = 0.01;
     s.c = 50.0;
-    s.matched_grain_volume = matched;
+    s.grain_volume = volume;
     s.body_force = {0, 0, 0};
     const double growth = largest_growth_rate(s);
     std::printf("[modes] mu = 0.01 Pa s, c = 50 m/s, 6 per diameter, %s grain: largest growth rate %.3g /s\n",
-                matched ? "volume-matched" : "inside", growth);
+                to_string(volume), growth);
     EXPECT_LT(growth, 1e-2);
   }
 }

@@ -28,7 +28,7 @@ print("|---|---|---|---|---|---|---|---|---|---|")
 for d in sys.argv[1:]:
     r = json.load(open(f"{d}/result.json"))
     k, s = r["permeability"], r["scene"]
-    print(f"| {s['name']} | {s['wall_model']} | {k['solid_fraction']:.4f} | {s['solids'][0]['diameter_m'] / s['spacing_m']:.0f} | {sum(r['particles'].values())} "
+    print(f"| {s['scene']['name']} | {s['numerics']['wall_model']} | {k['solid_fraction']:.4f} | {s['grain'][0]['diameter'] / s['resolution']['spacing']:.0f} | {sum(r['particles'].values())} "
           f"| {r['steps']} | {r['wall_time_s']:.0f} | {k['k_m2']:.4g} | {k['reference_m2']:.4g} "
           f"| {100 * k['relative_error']:+.2f} % |")
 PY

@@ -32,7 +32,7 @@ def rows(path):
 
 def along_force(scene):
     """The forcing axis (largest component) and its sign."""
-    force = scene["body_force_m_per_s2"]
+    force = scene["forcing"]["body_force"]
     axis = max(range(len(force)), key=lambda d: abs(force[d]))
     return axis, (1.0 if force[axis] >= 0 else -1.0)
 
@@ -54,11 +54,11 @@ def timeseries(run, out):
                         for r in data], "--", label="estimated relative error of $U_s$")
         # The stop: residual below its tolerance and the error below half the steady tolerance.
         b.axhline(info["steady_solver"]["residual_tolerance"], color="C0", lw=0.8, ls=":", label="residual tolerance")
-        tolerance = scene["steady_tolerance"] if scene["steady_tolerance"] > 0 else 1e-3
+        tolerance = scene["run"]["steady_tolerance"] if scene["run"]["steady_tolerance"] > 0 else 1e-3
         b.axhline(0.5 * tolerance, color="C1", lw=0.8, ls=":", label="error target")
         b.set_xlabel("iteration")
         b.legend(fontsize=8)
-        a.set_title(f"{scene['name']}: steady solver, {info['status']}", fontsize=9)
+        a.set_title(f"{scene['scene']['name']}: steady solver, {info['status']}", fontsize=9)
     else:
         t = [float(r["time_s"]) for r in data]
         names = {f"superficial_u{c}_m_per_s": "superficial $U_s$ (Darcy)", f"mean_u{c}_m_per_s": "interstitial mean",
@@ -81,11 +81,11 @@ def timeseries(run, out):
         a.set_ylabel(f"velocity along the body force [m/s]")
         a.legend(fontsize=8)
         b.plot(t, [float(r["kinetic_energy_J"]) for r in data], color="C3")
-        b.set_ylabel("kinetic energy [J/m]" if scene["dimension"] == 2 else "kinetic energy [J]")
+        b.set_ylabel("kinetic energy [J/m]" if scene["scene"]["dimension"] == 2 else "kinetic energy [J]")
         b.set_xlabel("time [s]")
         b.ticklabel_format(axis="x", style="sci", scilimits=(-2, 3))
         b.xaxis.set_major_locator(MaxNLocator(6))
-        a.set_title(f"{scene['name']}: {info['status']} at t = {t[-1]:.4g} s", fontsize=9)
+        a.set_title(f"{scene['scene']['name']}: {info['status']} at t = {t[-1]:.4g} s", fontsize=9)
     for ax in (a, b):
         ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -181,7 +181,7 @@ PAPER_SPH = [(0.012, 3.4e-5), (0.5236, 1.3e-7)]
 def fractions(out, runs):
     res = sorted((json.load(open(f"{r}/result.json")) for r in runs), key=lambda r: r["permeability"]["solid_fraction"])
     c = [r["permeability"]["solid_fraction"] for r in res]
-    dim = res[0]["scene"]["dimension"]
+    dim = res[0]["scene"]["scene"]["dimension"]
     exact = "exact: Zick & Homsy, Sangani & Acrivos" if dim == 3 else "exact: Sangani & Acrivos, Drummond & Tahir"
     fig, ax = plt.subplots(figsize=(5, 4))
     ax.semilogy(c, [r["permeability"]["reference_m2"] for r in res], "s-", mfc="none", label=exact)
@@ -207,12 +207,12 @@ def slice(run, out):
     f = h5py.File(snaps[-1], "r")
     if "grid" not in f:
         sys.exit(f"{snaps[-1]}: no grid fields (set output.grid_fields = true)")
-    dim, dx = scene["dimension"], f["grid"].attrs["spacing_m"]
+    dim, dx = scene["scene"]["dimension"], f["grid"].attrs["spacing_m"]
     v = f["grid/velocity"][...]  # (z,) y, x, 3
     fluid = f["grid/fluid"][...] == 1
     axis, sign = along_force(scene)
-    grains = [s for s in scene["solids"] if s.get("grain")]
-    centre = grains[0]["centre_m"] if grains else [0.5 * L for L in scene["cell_size_m"]] + [0.0]
+    grains = scene.get("grain", [])
+    centre = grains[0]["centre"] if grains else [0.5 * L for L in scene["cell"]["size"]] + [0.0]
     if dim == 3:  # the plane through the grain centre containing the flow and the next axis
         normal = [d for d in range(3) if d != axis][1]
         k = min(int(centre[normal] / dx), v.shape[2 - normal] - 1)
@@ -242,8 +242,8 @@ def slice(run, out):
     ax.set_xlabel(f"{axes[shown[0]]} [mm]")
     ax.set_ylabel(f"{axes[shown[1]]} [mm]")
     where = "" if dim == 2 else f", plane {axes[normal]} = {1e3 * (k + 0.5) * dx:.3g} mm"
-    when = "steady state (steady solver)" if scene["solver"] == "steady" else f"t = {f.attrs['time']:.3g} s"
-    ax.set_title(f"{scene['name']}: {when}{where}", fontsize=9)
+    when = "steady state (steady solver)" if scene["run"]["solver"] == "steady" else f"t = {f.attrs['time']:.3g} s"
+    ax.set_title(f"{scene['scene']['name']}: {when}{where}", fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=150)
 

@@ -11,13 +11,15 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/flow_stats.hpp"
 #include "analysis/grid_sampling.hpp"
 #include "analysis/references.hpp"
 #include "analysis/regime.hpp"
 #include "analysis/steady_state.hpp"
+#include "app/report.hpp"
 #include "core/config.hpp"
 #include "core/format.hpp"
+#include "core/reductions.hpp"
+#include "geometry/image.hpp"
 #include "geometry/pore_grid.hpp"
 #include "io/checkpoint.hpp"
 #include "io/output.hpp"
@@ -89,35 +91,6 @@ SnapshotData snapshot(const SolverT& solver, const PoreGrid& grid) {
   s.has_grid = scene.grid_fields;
   if (s.has_grid) s.grid = sample_grid_fields<D>(solver, grid, scene);
   return s;
-}
-
-// max |rho / rho0 - 1| over the fluid of the solver's current state.
-template <int D, class SolverT>
-double max_density_deviation(const SolverT& solver) {
-  const auto p = solver.particles();
-  const double inv_rho0 = 1.0 / solver.scene().rho0;
-  double dev = 0.0;
-  Kokkos::parallel_reduce(
-      "poresph::density_deviation", Kokkos::RangePolicy<ExecutionSpace>(solver.space(), 0, p.n),
-      KOKKOS_LAMBDA(const int i, double& m) {
-        if (p.type(i) == Fluid) m = compat::max(m, compat::fabs(p.rho(i) * inv_rho0 - 1.0));
-      },
-      Kokkos::Max<double>(dev));
-  return dev;
-}
-
-// max |v| over the fluid of the solver's current state [m/s].
-template <int D, class SolverT>
-double max_speed(const SolverT& solver) {
-  const auto p = solver.particles();
-  double v2 = 0.0;
-  Kokkos::parallel_reduce(
-      "poresph::max_speed", Kokkos::RangePolicy<ExecutionSpace>(solver.space(), 0, p.n),
-      KOKKOS_LAMBDA(const int i, double& m) {
-        if (p.type(i) == Fluid) m = compat::max(m, norm2(load<D>(p.v, i)));
-      },
-      Kokkos::Max<double>(v2));
-  return std::sqrt(v2);
 }
 
 // A run continued from the newest checkpoint of its output directory.
@@ -253,18 +226,6 @@ Geometry checked_geometry(const Scene& s, bool print) {
 
 namespace {
 
-// What the steady solver reached for one forcing.
-struct SteadyReport {
-  bool converged = false;
-  SteadyIteration last;
-  double pseudo_dt = 0.0;           // [s]
-  double pseudo_sound_speed = 0.0;  // [m/s]
-  std::size_t bytes_per_particle = 0;
-  int side_by_side = 1;   // forcings solved together, sharing their force passes
-  long passes = 0;        // shared force passes of their solve
-  std::string diagnosis;  // why it stopped unconverged
-};
-
 // What a run's solve reached, for its result.json and summary.
 struct Outcome {
   RunResult result;  // status and exit code
@@ -279,16 +240,41 @@ struct Outcome {
   Clock::time_point wall_start, loop_start;
 };
 
-// Completes a run's result from its final state in the solver's particles
-// and writes result.json (and the summary).
+// Completes a run's result from its final state in the solver's particles,
+// writes result.json and prints the summary.
 template <int D, class Kernel>
 RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& out, const Solver<D, Kernel>& solver,
                        const GeometryReport& geo, const Outcome& o) {
-  RunResult result = o.result;
-  const std::string& diagnosis = o.diagnosis;
-  const FlowStats& stats = o.stats;
-  const bool steady_solver = o.steady_report != nullptr;
-  const SteadyReport report = steady_solver ? *o.steady_report : SteadyReport{};
+  RunReport r;
+  r.scene = &s;
+  r.options = &opt;
+  r.output = out.path();
+  r.result = o.result;
+  r.diagnosis = o.diagnosis;
+  r.warning = o.warning;
+  r.geometry = geo;
+  r.fluid = solver.fluid_count();
+  r.solid = solver.solid_count();
+  r.rebuilds = solver.rebuilds();
+  r.readbacks = solver.syncs();
+  r.final_state = o.stats;
+  r.extremes = fluid_extremes<D>(solver.space(), solver.particles(), s.rho0);
+  if (o.steady_report) r.steady = *o.steady_report;
+  if (o.march && o.march->fit().valid) r.fit = o.march->fit();
+
+  RunResult& result = r.result;
+  result.wall_time = std::chrono::duration<double>(Clock::now() - o.wall_start).count();
+  result.loop_time = std::chrono::duration<double>(Clock::now() - o.loop_start).count();
+  result.steps = solver.steps();
+  result.force_evaluations = r.steady ? r.steady->last.evaluations : solver.steps();
+  result.side_by_side = r.steady ? r.steady->side_by_side : 1;
+  result.force_passes = r.steady ? r.steady->passes : solver.steps();
+  result.simulated_time = solver.time();
+  result.particles = solver.particles().n;
+  result.fluid = solver.fluid_count();
+  result.kinetic_energy = o.stats.kinetic_energy;
+  r.throughput = double(result.particles) * result.steps / result.wall_time;
+
   double g = 0.0;
   for (int d = 0; d < D; ++d) g += s.body_force[d] * s.body_force[d];
   g = std::sqrt(g);
@@ -297,237 +283,46 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
     for (int d = 0; d < D; ++d) u += v[d] * s.body_force[d] / g;
     return u;
   };
-  const auto wall_start = o.wall_start, loop_start = o.loop_start;
-  result.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  result.loop_time = std::chrono::duration<double>(Clock::now() - loop_start).count();
-  result.steps = solver.steps();
-  result.force_evaluations = steady_solver ? report.last.evaluations : solver.steps();
-  result.side_by_side = report.side_by_side;
-  result.force_passes = steady_solver ? report.passes : solver.steps();
-  result.simulated_time = solver.time();
-  result.particles = solver.particles().n;
-  result.fluid = solver.fluid_count();
-  result.kinetic_energy = stats.kinetic_energy;
-  const double throughput = double(result.particles) * result.steps / result.wall_time;
-  // An unstable run measured nothing: no permeability is reported for it.
-  PermeabilityComparison k;
-  if (result.exit_code == 0) k = compare_permeability(s, solver.fluid_count(), geo.solid);
-  double k_interstitial = 0.0;
-  if (g > 0 && result.exit_code == 0) {
-    result.body_force = g;
-    result.superficial = steady_solver ? along(stats.superficial) : o.superficial;
-    result.interstitial = along(stats.mean);
-    result.k = s.mu * result.superficial / (s.rho0 * g);
-    // The paper's interstitial variant, scaled like the steady estimate.
-    const double us = along(stats.superficial);
-    k_interstitial = us != 0.0 ? result.k * along(stats.mean) / us : 0.0;
-    result.reference = k.reference.k;
-    result.reference_discrete = k.reference_discrete;
-    result.reference_source = k.reference.source;
-    for (int d = 0; d < D; ++d) result.superficial_vector[d] = stats.superficial[d];
-    result.tortuosity = along(stats.mean) != 0 ? stats.mean_speed / along(stats.mean) : 0.0;
+  FlowAlongForce flow;
+  flow.max_speed = r.extremes.max_speed;
+  if (g > 0) {
+    flow.final_superficial = along(o.stats.superficial);
+    flow.superficial = r.steady ? flow.final_superficial : o.superficial;
+    flow.interstitial = along(o.stats.mean);
+    flow.mean_speed = o.stats.mean_speed;
   }
-  const double max_fluid_speed = steady_solver ? max_speed<D>(solver) : solver.last_step().v_max;
-  const Regime regime = flow_regime(s.rho0, s.mu, s.c, geo.sauter_diameter, result.interstitial, result.superficial,
-                                    result.k, max_fluid_speed);
-  result.reynolds = regime.reynolds;
-  result.mach = regime.mach;
+  r.darcy = analyse_darcy(s, geo, solver.fluid_count(), flow, result.exit_code == 0);
+  const DarcyAnalysis& darcy = r.darcy;
+  if (darcy.measured) {
+    result.body_force = darcy.body_force;
+    result.superficial = darcy.superficial;
+    result.interstitial = darcy.interstitial;
+    result.k = darcy.k;
+    result.reference = darcy.comparison.reference.k;
+    result.reference_discrete = darcy.comparison.reference_discrete;
+    result.reference_source = darcy.comparison.reference.source;
+    for (int d = 0; d < D; ++d) result.superficial_vector[d] = o.stats.superficial[d];
+    result.tortuosity = darcy.tortuosity;
+  }
+  result.reynolds = darcy.regime.reynolds;
+  result.mach = darcy.regime.mach;
   result.porosity = geo.porosity;
   result.specific_surface = geo.specific_surface;
   result.sauter_diameter = geo.sauter_diameter;
-  const double k_kozeny = kozeny_carman(geo.porosity, geo.specific_surface);
 
-  using json = nlohmann::ordered_json;  // keys in the order written
-  auto vec = [](const std::array<double, 3>& v, int n) { return std::vector<double>(v.begin(), v.begin() + n); };
-  json solids = json::array();
-  for (const auto& sp : s.solids) {
-    if (sp.kind == SolidSpec::Sphere)
-      solids.push_back({{"grain", true}, {"diameter_m", sp.diameter}, {"centre_m", vec(sp.centre, 3)}});
-    else
-      solids.push_back(
-          {{"wall_axis", sp.axis}, {"from_m", sp.lo}, {"to_m", sp.hi}, {"velocity_m_per_s", vec(sp.velocity, 3)}});
-  }
-  json scene = {{"file", opt.scene_file},
-                {"name", s.name},
-                {"dimension", D},
-                {"cell_size_m", vec(s.box, D)},
-                {"spacing_m", s.dx},
-                {"density_kg_per_m3", s.rho0},
-                {"viscosity_Pa_s", s.mu},
-                {"sound_speed_m_per_s", s.c},
-                {"sound_speed_auto", s.sound_speed_auto},
-                {"body_force_m_per_s2", vec(s.body_force, 3)},
-                {"kernel", to_string(s.kernel)},
-                {"h_over_dx", s.h_over_dx},
-                {"wall_model", to_string(s.wall)},
-                {"viscosity", to_string(s.viscosity)},
-                {"cfl", s.cfl},
-                {"viscous_number", solver.viscous_number()},
-                {"force_number", s.force_number},
-                {"density_bound", s.density_bound},
-                {"solver", steady_solver ? "steady" : "march"},
-                {"end_time_s", s.end_time},
-                {"steady_tolerance", s.steady_tolerance},
-                {"steady_window_s", o.march ? o.march->window() : 0.0},
-                {"steady_method", to_string(s.steady_method)},
-                {"particles", to_string(s.particles)},
-                {"grain_volume", s.matched_grain_volume ? "matched" : "inside"},
-                {"viscous_constant", solver.model().viscosity.coeff / (2 * s.mu)},
-                {"eta2_over_h2", s.eta2_over_h2},
-                {"repulsion_strength_m2_per_s2", solver.model().repulsion.strength},
-                {"skin", s.skin},
-                {"reorder", s.reorder},
-                {"traversal", s.traversal == Traversal::Team ? "team" : "range"},
-                {"neighbors", s.neighbors == NeighborSearch::Verlet ? "verlet" : "cells"},
-                {"initial", to_string(s.initial)},
-                {"initial_amplitude_m_per_s", s.initial_amplitude},
-                {"max_steps", s.max_steps},
-                {"guard_interval", s.guard_interval},
-                {"sample_interval_s", o.sample_interval},
-                {"snapshot_interval_s", s.snapshot_interval},
-                {"plane_velocities", o.planes},
-                {"solids", solids}};
-  if (s.image) scene["image_points"] = std::vector<int>(s.image->n.begin(), s.image->n.end());
-  // Non-finite numbers (a run stopped for them) are written as null.
-  json j = {{"status", result.status}};
-  if (!diagnosis.empty()) j["diagnosis"] = diagnosis;
-  if (!o.warning.empty()) j["warning"] = o.warning;
-  j.update({{"poresph_version", version()},
-            {"kokkos_version", compat::version_string()},
-            {"backend", backend_description()},
-            {"scene", scene},
-            {"particles",
-             {{"fluid", solver.fluid_count()},
-              {"solid", solver.solid_count()},
-              {"solid_points_left_out", geo.solid - geo.solid_particles}}},
-            {"geometry",
-             {{"lattice_points", geo.points},
-              {"porosity", geo.porosity},
-              {"porosity_given", geo.porosity_given >= 0 ? json(geo.porosity_given) : json(nullptr)},
-              {"sealed_points", geo.sealed},
-              {"narrowest_throat_spacings", geo.throat},
-              {"specific_surface_per_m", geo.specific_surface},
-              {"grains", geo.grains},
-              {"mean_diameter_m", geo.mean_diameter},
-              {"sauter_diameter_m", geo.sauter_diameter},
-              {"narrowest_gap_m", geo.narrowest_gap},
-              {"build_time_s", geo.seconds}}},
-            {"steps", result.steps},
-            {"simulated_time_s", result.simulated_time},
-            {"wall_time_s", result.wall_time},
-            {"loop_time_s", result.loop_time},
-            {"particle_steps_per_s", throughput},
-            {"neighbour_rebuilds", solver.rebuilds()},
-            {"state_readbacks", solver.syncs()},
-            {"final",
-             {{"kinetic_energy_J", stats.kinetic_energy},
-              {"max_density_deviation", solver.last_step().density_deviation},
-              {"mean_velocity_m_per_s", vec(stats.mean, 3)},
-              {"superficial_velocity_m_per_s", vec(stats.superficial, 3)}}}});
-  if (steady_solver)
-    j["steady_solver"] = {{"converged", report.converged},
-                          {"iterations", report.last.iteration},
-                          {"force_evaluations", report.last.evaluations},
-                          {"relative_residual", report.last.relative_residual},
-                          {"superficial_velocity_m_per_s", report.last.superficial},
-                          {"error_estimate_m_per_s", report.last.error_estimate},
-                          {"residual_tolerance", s.residual_tolerance},
-                          {"pseudo_dt_s", report.pseudo_dt},
-                          {"pseudo_sound_speed_m_per_s", report.pseudo_sound_speed},
-                          {"pseudo_steps", s.pseudo_steps},
-                          {"anderson_depth", s.anderson_depth},
-                          {"side_by_side", report.side_by_side},
-                          {"force_passes", report.passes},
-                          {"krylov_bytes_per_particle", report.bytes_per_particle}};
-  if (o.march && o.march->fit().valid)
-    j["steady_fit"] = {{"u_inf_m_per_s", o.march->fit().u_inf},
-                       {"sigma_m_per_s", o.march->fit().sigma},
-                       {"tau_s", o.march->fit().tau}};
-  if (k.available) {
-    json perm = {{"k_m2", result.k},
-                 {"k_darcy", result.k / darcy_m2},
-                 {"k_millidarcy", result.k / millidarcy_m2},
-                 {"k_interstitial_m2", k_interstitial},
-                 {"superficial_velocity_m_per_s", result.superficial},
-                 {"solid_fraction", k.solid_fraction},
-                 {"porosity_nominal", k.porosity_nominal},
-                 {"porosity_discrete", k.porosity_discrete},
-                 {"tortuosity", result.tortuosity},
-                 {"kozeny_carman_m2", k_kozeny}};
-    if (geo.sauter_diameter > 0) perm["k_over_d2"] = result.k / (geo.sauter_diameter * geo.sauter_diameter);
-    if (k.reference.k <= 0) perm["reference"] = "none: no exact solution for this medium";
-    if (k.reference.k > 0)
-      perm.update({{"reference_m2", k.reference.k},
-                   {"reference_source", k.reference.source},
-                   {"relative_error", result.k / k.reference.k - 1},
-                   {"discrete_solid_fraction", k.discrete_solid_fraction}});
-    if (k.reference_discrete > 0)
-      perm.update({{"reference_discrete_m2", k.reference_discrete},
-                   {"relative_error_discrete", result.k / k.reference_discrete - 1}});
-    j["permeability"] = perm;
-  }
-  if (g > 0 && result.exit_code == 0)
-    j["regime"] = {{"reynolds", regime.reynolds},
-                   {"reynolds_definition", regime.reynolds_definition},
-                   {"mach", regime.mach},
-                   {"mach_definition", "max |u| / c over the fluid, c = fluid.sound_speed"},
-                   {"max_fluid_speed_m_per_s", max_fluid_speed}};
-  out.write_atomic("result.json", j.dump(2) + "\n");
+  // The scene as read, with the values the run chose where the file left
+  // them to it.
+  r.echo = scene_echo(s);
+  r.echo["numerics"]["viscous_constant"] = solver.model().viscosity.coeff / (2 * s.mu);
+  r.echo["numerics"]["repulsion_strength"] = solver.model().repulsion.strength;
+  r.echo["numerics"]["viscous_number"] = solver.viscous_number();
+  if (r.steady) r.echo["numerics"]["pseudo_sound_speed"] = r.steady->pseudo_sound_speed;
+  if (o.march) r.echo["run"]["steady_window"] = o.march->window();
+  r.echo["output"]["sample_interval"] = o.sample_interval;
+  r.echo["output"]["plane_velocities"] = o.planes;
 
-  if (opt.summary) {
-    std::printf("poresph %s: %s on %s\n", s.name.c_str(), result.status.c_str(), backend_description().c_str());
-    if (steady_solver) {
-      std::printf(
-          "  particles: %d fluid, %d solid; steady solver: %ld iterations, %ld force evaluations in %.2f s wall\n",
-          solver.fluid_count(), solver.solid_count(), report.last.iteration, report.last.evaluations, result.wall_time);
-      std::printf("  relative residual %.2e (tolerance %.1e), estimated error of U_s %.2e m/s (%.2e of U_s)\n",
-                  report.last.relative_residual, s.residual_tolerance, report.last.error_estimate,
-                  report.last.error_estimate / std::abs(report.last.superficial));
-    } else {
-      std::printf("  particles: %d fluid, %d solid; %ld steps to t = %.4g s in %.2f s wall (%.3g particle-steps/s)\n",
-                  solver.fluid_count(), solver.solid_count(), result.steps, result.simulated_time, result.wall_time,
-                  throughput);
-    }
-    if (s.sound_speed_auto)
-      std::printf("  sound speed auto: c = %.4g m/s (Morris et al. 1997 for density variations near %.0e)\n", s.c,
-                  auto_density_variation);
-    std::printf("  final: kinetic energy %.4g %s, max density deviation %.2e\n", stats.kinetic_energy,
-                D == 2 ? "J per metre of depth" : "J",
-                steady_solver ? max_density_deviation<D>(solver) : solver.last_step().density_deviation);
-    if (k.available) {
-      std::printf(
-          "  permeability (Darcy's law, superficial velocity U_s = %.4g m/s): k = %.4g m^2 = %.4g darcy = %.4g mD\n",
-          result.superficial, result.k, result.k / darcy_m2, result.k / millidarcy_m2);
-      if (geo.sauter_diameter > 0)
-        std::printf("  k / d^2 = %.4g with the grain (Sauter) diameter d = %.4g m; interstitial variant %.4g m^2\n",
-                    result.k / (geo.sauter_diameter * geo.sauter_diameter), geo.sauter_diameter, k_interstitial);
-      std::printf("  tortuosity <|u|>/<u.e_F> %.4g; Kozeny-Carman (k = porosity^3 / (5 S^2)) %.4g m^2, k / k_KC %.3g\n",
-                  result.tortuosity, k_kozeny, k_kozeny > 0 ? result.k / k_kozeny : 0.0);
-      if (k.reference.k > 0)
-        std::printf("  reference at solid fraction %.4f: %.4g m^2 (%s): error %+.2f %% at %.2f s run time\n",
-                    k.solid_fraction, k.reference.k, k.reference.source.c_str(), 100 * (result.k / k.reference.k - 1),
-                    result.wall_time);
-      else
-        std::printf("  no exact reference for this medium (%.2f s run time)\n", result.wall_time);
-      if (k.reference_discrete > 0)
-        std::printf("  against the grain as discretised (solid fraction %.4f): %.4g m^2, error %+.2f %%\n",
-                    k.discrete_solid_fraction, k.reference_discrete, 100 * (result.k / k.reference_discrete - 1));
-    }
-    if (g > 0 && result.exit_code == 0) {
-      std::printf("  regime: Re = %.3g (%s); Ma = %.3g (max |u| / c)\n", regime.reynolds,
-                  regime.reynolds_definition.c_str(), regime.mach);
-      if (regime.reynolds > reynolds_limit)
-        std::printf("  warning: Re = %.3g above %g: inertia is not negligible, the flow has left the Darcy regime%s\n",
-                    regime.reynolds, reynolds_limit,
-                    s.particles == ParticleMotion::Fixed ? " (and fixed particles drop the convective term)" : "");
-      if (regime.mach > mach_limit)
-        std::printf("  warning: Ma = %.3g above %g: compressibility errors of order Ma^2; raise fluid.sound_speed\n",
-                    regime.mach, mach_limit);
-    }
-    if (!o.warning.empty()) std::printf("  warning: %s\n", o.warning.c_str());
-    if (!diagnosis.empty()) std::fprintf(stderr, "poresph: %s\n", diagnosis.c_str());
-    std::printf("  output: %s\n", out.path().c_str());
-  }
+  out.write_atomic("result.json", to_json(r).dump(2) + "\n");
+  if (opt.summary) print_summary(r);
   return result;
 }
 // A marching run of one forcing on its geometry.
@@ -869,13 +664,14 @@ std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>&
       if (!reports[j].converged && stop_signal)
         interrupted(o.result, o.diagnosis, checkpoints != nullptr, forcings[first + j].options);
       // A steady state past the density bound is no weakly compressible answer.
-      const double deviation = max_density_deviation<D>(solver);
+      const FluidExtremes extremes = fluid_extremes<D>(solver.space(), solver.particles(), s.rho0);
+      const double deviation = extremes.max_density_deviation;
       if (reports[j].converged && deviation > s.density_bound) {
         o.result.status = "unstable";
         o.result.exit_code = 3;
         o.diagnosis = "steady state with density deviation " + format_number(deviation) +
                       " beyond the bound density_bound = " + format_number(s.density_bound) +
-                      sound_speed_hint(s, max_speed<D>(solver), deviation);
+                      sound_speed_hint(s, extremes.max_speed, deviation);
       }
       if (s.snapshot_interval > 0) {
         SnapshotSeries snapshots(*outs[j]);

@@ -99,11 +99,11 @@ PoreGrid tag(const Scene& s, long& vanished) {
   // solid too, so that no fluid particle's extrapolation divides by a
   // vanishing distance (Shape::extrapolation; its velocity there is then
   // interpolated, exactly for a linear profile).
-  const double margin = s.exact_surface ? exact_surface_margin * s.dx : 0.0;
+  const double margin = s.wall_surface == WallSurface::Exact ? exact_surface_margin * s.dx : 0.0;
   for (const auto& sp : s.solids) {
     if (sp.kind == SolidSpec::Sphere) {
       Ball ball{sp.centre, 0.5 * sp.diameter + margin};
-      if (s.matched_grain_volume) ball.radius = volume_matched_radius(g, s.box, ball);
+      if (s.grain_volume == GrainVolume::Matched) ball.radius = volume_matched_radius(g, s.box, ball);
       bool inside = false;
       for_points_near(g, s.box, ball.centre, ball.radius, [&](long i, double r2) {
         if (r2 < ball.radius * ball.radius) g.point[i] = GridPoint::Solid, inside = true;

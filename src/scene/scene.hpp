@@ -1,6 +1,8 @@
 #pragma once
 // A run's complete description, in SI units, independent of the file format.
-// Every field has the default a scene file may omit (see cases/README.md).
+// Each field is the scene key of its comment; its initialiser is the default
+// that a file may omit, and the key reference (cases/README.md) prints it.
+// The physics symbols rho0, mu, c, dx, box and dim keep their names.
 #include <array>
 #include <map>
 #include <memory>
@@ -9,9 +11,10 @@
 
 #include "core/format.hpp"
 #include "core/options.hpp"
-#include "geometry/image.hpp"
 
 namespace poresph {
+
+struct VoxelImage;  // geometry/image.hpp
 
 // A solid region filled with stationary SPH particles on the fluid lattice.
 struct SolidSpec {
@@ -39,9 +42,9 @@ struct Scene {
   std::map<std::string, std::string> keys;
 
   // Fluid
-  double rho0 = 1000.0;                       // reference density [kg/m^3]
-  double mu = 1.0;                            // dynamic viscosity [Pa s]
-  double c = 10.0;                            // sound speed at rho0 [m/s]
+  double rho0 = 1000.0;                       // fluid.density: reference density [kg/m^3]
+  double mu = 1.0;                            // fluid.viscosity: dynamic viscosity [Pa s]
+  double c = 10.0;                            // fluid.sound_speed at rho0 [m/s]
   bool sound_speed_auto = false;              // c chosen by auto_sound_speed (scene_file.hpp)
   std::array<double, 3> body_force{0, 0, 0};  // per unit mass [m/s^2]
   // Initial velocity field (Taylor-Green: 2D, amplitude U0 [m/s]).
@@ -51,17 +54,12 @@ struct Scene {
   // Numerics
   KernelType kernel = KernelType::WendlandC2;
   double h_over_dx = 1.3;  // h / dx
-  WallModel wall = WallModel::Dummy;
+  WallModel wall_model = WallModel::Dummy;
   ParticleMotion particles = ParticleMotion::Moving;
-  // Grain particles: the lattice points inside the grain ("inside", the
-  // paper's), or the closest shells of points whose volume best matches the
-  // grain's ("matched").
-  bool matched_grain_volume = true;
-  // Dummy walls: the no-slip where the lattice's solid particles end
-  // ("lattice": the mirrored velocity) or at the analytic grains' and
-  // slabs' true surface ("exact": the fluid's profile fitted to vanish
-  // there and continued into the solid, DummyWallState).
-  bool exact_surface = false;
+  GrainVolume grain_volume = GrainVolume::Matched;
+  // Exact: the fluid's profile fitted to vanish at the true surface and
+  // continued into the solid (DummyWallState).
+  WallSurface wall_surface = WallSurface::Lattice;
   ViscosityForm viscosity = ViscosityForm::Morris;
   double viscous_constant = 0.0;    // Cleary's xi or Morris' factor; 0 calibrates it on the lattice
   double eta2_over_h2 = 0.01;       // eta^2 / h^2

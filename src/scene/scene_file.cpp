@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -16,162 +19,20 @@ namespace poresph {
 
 namespace {
 
-// The schema: every key a scene file may hold. The parser reads only keys
-// listed here and the reference in cases/README.md is printed from it.
-struct Key {
-  const char* path;  // "table.key"; "grain[].key" for arrays of tables
-  const char* type;
-  const char* unit;
-  const char* fallback;
-  const char* doc;
-};
+class Reader;
 
-const std::vector<Key>& schema() {
-  static const std::vector<Key> keys = {
-      {"scene.name", "string", "", "file name", "Name used in output and reports."},
-      {"scene.dimension", "integer", "", "required", "2 (circles in a square cell) or 3 (spheres in a box)."},
-      {"cell.size", "array of numbers", "m", "", "Side lengths of the periodic cell, one per dimension."},
-      {"cell.solid_fraction", "number", "", "",
-       "Instead of cell.size: a square/cubic cell around the single grain with this solid fraction "
-       "(at most pi/4 = 0.785 in 2D, pi/6 = 0.5236 in 3D)."},
-      {"grain[].diameter", "number", "m", "required", "Diameter of a circular (2D) or spherical (3D) grain."},
-      {"grain[].centre", "array of numbers", "m", "cell centre", "Centre of the grain."},
-      {"geometry.grains", "string", "", "",
-       "A grain file (relative to the scene file): one grain per line, x, y[, z] and diameter in m, separated by "
-       "commas or spaces; '#' comments and one header line are skipped. Needs cell.size."},
-      {"geometry.lattice", "string", "", "",
-       "A regular array of geometry.grain_diameter grains that sets the cell: square or hexagonal (2D), sc, bcc or "
-       "fcc (3D)."},
-      {"geometry.grain_diameter", "number", "m", "required (lattice)", "Grain diameter of geometry.lattice."},
-      {"geometry.solid_fraction", "number", "", "", "geometry.lattice: the solid fraction that sets the lattice."},
-      {"geometry.lattice_constant", "number", "m", "",
-       "Instead of geometry.solid_fraction: the unit-cell side (hexagonal: the grain spacing; the cell is a x a sqrt "
-       "3)."},
-      {"geometry.cells", "array of integers", "", "1 per axis", "geometry.lattice: unit cells along each axis."},
-      {"image.file", "string", "", "",
-       "A segmented image (relative to the scene file) that is the cell: one lattice point per voxel (after "
-       "image.coarsen). Replaces cell, resolution and grains."},
-      {"image.format", "string", "", "from the extension",
-       "raw (.raw, .bin, .dat), nrrd (.nrrd, .nhdr: raw encoding, attached or detached data), tiff (.tif, .tiff: "
-       "one page per z slice) or hdf5 (.h5, .hdf5)."},
-      {"image.voxel_size", "number", "m", "required (image)", "Side of one voxel of the file."},
-      {"image.solid_labels", "array of integers", "", "required (or pore_labels)",
-       "Labels of the solid voxels; every other label is pore. PoreSpy and LBPM store solid as 0, PuMA as 1."},
-      {"image.pore_labels", "array of integers", "", "",
-       "Instead of solid_labels: the pore labels; every other is solid."},
-      {"image.size", "array of integers", "", "required (raw)", "raw: voxels along x, y[, z]."},
-      {"image.data_type", "string", "", "uint8", "raw: uint8 or uint16."},
-      {"image.byte_order", "string", "", "little", "raw, uint16: little or big (endian)."},
-      {"image.axis_order", "string", "", "xyz (raw), zyx (hdf5)",
-       "raw and hdf5: the axes from fastest- to slowest-varying in the file: xyz (ImageJ, Avizo, LBPM raw files; "
-       "a numpy array indexed [z, y, x]) or zyx (a numpy array indexed [x, y, z], as PoreSpy's, written by "
-       "tofile or h5py). tiff: x along a row, y down the rows, z the page; nrrd: its first axis is x."},
-      {"image.header_bytes", "integer", "", "0", "raw: bytes to skip before the voxels."},
-      {"image.dataset", "string", "", "the only dataset", "hdf5: path of the dataset."},
-      {"image.crop_origin", "array of integers", "", "0 per axis", "First voxel of the sub-volume to use."},
-      {"image.crop_size", "array of integers", "", "the whole image", "Voxels of the sub-volume along each axis."},
-      {"image.coarsen", "integer", "", "1",
-       "Merge blocks of coarsen^D voxels into one lattice point (solid where more than half is solid)."},
-      {"image.flow_boundary", "string", "", "periodic",
-       "Along the forcing: periodic (as is) or mirror (the image followed by its mirror image, periodic by "
-       "construction; doubles the cell)."},
-      {"image.side_boundary", "string", "", "periodic",
-       "On the faces parallel to the forcing: periodic (as is) or closed (a solid wall one kernel support thick)."},
-      {"wall[].axis", "string", "", "required", "Normal of a solid slab: x, y or z."},
-      {"wall[].from", "number", "m", "required", "Slab start along its axis (0 <= from < to <= cell side)."},
-      {"wall[].to", "number", "m", "required", "Slab end along its axis."},
-      {"wall[].velocity", "array of numbers", "m/s", "0", "Prescribed tangential velocity of the slab (Couette)."},
-      {"resolution.spacing", "number", "m", "", "Particle spacing dx; the cell sides must be whole multiples."},
-      {"resolution.per_diameter", "integer", "", "",
-       "Instead of spacing: particles per grain diameter (dx = diameter / value)."},
-      {"fluid.density", "number", "kg/m^3", "1000", "Reference density rho0."},
-      {"fluid.viscosity", "number", "Pa s", "1", "Dynamic viscosity mu."},
-      {"fluid.sound_speed", "number or \"auto\"", "m/s", "10",
-       "Artificial sound speed c at rho0 (Tait P0 = rho0 c^2 / 7); auto (fixed particles): Morris et al.'s "
-       "c = sqrt(max(V^2, nu V / L, F L) / 1e-3), for density variations near 0.1 %."},
-      {"fluid.max_velocity", "number", "m/s", "", "Instead of sound_speed: c = 10 * max_velocity (the paper's rule)."},
-      {"fluid.initial", "string", "", "rest", "Initial fluid velocity: rest or taylor_green (2D vortex)."},
-      {"fluid.initial_amplitude", "number", "m/s", "0", "Amplitude U0 of the taylor_green initial field."},
-      {"forcing.body_force", "array of numbers", "m/s^2", "0", "Body force per unit mass on the fluid."},
-      {"numerics.kernel", "string", "", "wendland_c2", "Smoothing kernel: wendland_c2, cubic_spline or quintic."},
-      {"numerics.h_over_dx", "number", "", "1.3", "Smoothing length over particle spacing."},
-      {"numerics.wall_model", "string", "", "dummy",
-       "dummy (Adami et al. 2012 extrapolated pressure, mirrored velocity, compression handed back to the fluid) or "
-       "paper (repulsive force + no-slip shear)."},
-      {"numerics.particles", "string", "", "moving",
-       "moving (Lagrangian, the paper's), fixed (particles stay on the lattice: unsteady Stokes equations "
-       "without the convective term, for Re << 1; the accurate choice for permeability) or eulerian (fixed, "
-       "with the convective terms: Navier-Stokes, for Re >~ 1)."},
-      {"numerics.grain_volume", "string", "", "matched",
-       "matched (grain particles: the shells of lattice points closest to the centre whose volume best matches "
-       "the grain's) or inside (every lattice point inside the grain, the paper's)."},
-      {"numerics.wall_surface", "string", "", "lattice",
-       "Dummy walls, grains and slabs: lattice (the no-slip where the lattice's solid particles end, about half a "
-       "spacing beyond them) or exact (at the true surface: the fluid's velocity profile, fitted by a quadratic "
-       "that vanishes there, continued into the solid particles; lattice points within a quarter spacing outside a "
-       "surface are solid; needs grain_volume = inside; images keep lattice)."},
-      {"numerics.viscosity", "string", "", "morris", "Viscous term: morris (Morris 1997) or cleary (paper eq 6)."},
-      {"numerics.viscous_constant", "number", "", "lattice",
-       "Cleary's xi (or Morris' factor); omitted: calibrated on the particle lattice."},
-      {"numerics.eta2_over_h2", "number", "", "0.01", "Regularisation eta^2 / h^2 of the viscous term."},
-      {"numerics.repulsion_strength", "number", "m^2/s^2", "c^2", "Strength D of the paper wall model's repulsion."},
-      {"numerics.cfl", "number", "", "0.2", "Acoustic time-step factor: dt <= cfl h / (c + |v|max)."},
-      {"numerics.viscous_number", "number", "", "0.0625 (morris), 0.0208 (cleary)",
-       "Viscous time-step factor: dt <= viscous_number h^2 / nu."},
-      {"numerics.force_number", "number", "", "0.03", "Force time-step factor: dt <= force_number sqrt(h / |a|max)."},
-      {"numerics.damping_number", "number", "", "0.7",
-       "Acoustic-damping time-step factor: dt <= damping_number (nu h^2 / c^4)^(1/3), binding at low viscosity."},
-      {"numerics.density_bound", "number", "", "0.05", "Stop the run when max |rho / rho0 - 1| exceeds it."},
-      {"numerics.skin", "number", "", "0.1", "Neighbour-list skin as a fraction of the support radius."},
-      {"numerics.reorder", "boolean", "", "true", "Sort particles by cell at each neighbour rebuild."},
-      {"numerics.traversal", "string", "", "team", "Pair-loop policy: team (a team per cell) or range."},
-      {"numerics.neighbors", "string", "", "verlet",
-       "Neighbour search of the pair loops: verlet (a list, rebuilt when a particle has moved skin/2) or cells."},
-      {"numerics.anderson_depth", "integer", "", "16", "Steady solver: Anderson history length m (1 to 32)."},
-      {"numerics.side_by_side", "boolean", "", "true",
-       "Steady solver, poresph tensor: solve the D forcings side by side, one force pass serving all (false: one "
-       "after another, with the memory of one)."},
-      {"numerics.pseudo_steps", "integer", "", "1", "Steady solver: pseudo-time steps per fixed-point map."},
-      {"numerics.pseudo_sound_speed", "number", "m/s", "nu (pi / L + L / (4 pi K))",
-       "Steady solver: sound speed c' of the pseudo-time iteration (changes no steady equation); the default, with L "
-       "the longest cell side and K the Kozeny-Carman estimate, overdamps every pressure mode "
-       "(docs/steady-solver.md)."},
-      {"run.solver", "string", "", "march",
-       "march (integrate in time to end_time or steady state) or steady (fixed particles only: solve for the steady "
-       "state directly, by Anderson-accelerated pseudo-time steps; docs/steady-solver.md)."},
-      {"run.residual_tolerance", "number", "", "1e-2",
-       "Steady solver: stop when the rms unbalanced acceleration of the fluid is below this fraction of the body "
-       "force (and the estimated error of U_s is below half of run.steady_tolerance, 0.1 % without one)."},
-      {"run.max_iterations", "integer", "", "5000", "Steady solver: give up (not converged, exit 5) after this many."},
-      {"run.end_time", "number", "s", "required (march)", "Simulated time to run."},
-      {"run.max_steps", "integer", "", "0 (none)", "Stop after this many steps."},
-      {"run.steady_tolerance", "number", "", "0 (off)",
-       "Stop when the superficial velocity along the forcing is steady to this relative tolerance."},
-      {"run.steady_window", "number", "s", "adaptive",
-       "Averaging window of the steady-state test; omitted: the cell's slowest viscous decay time L^2 / (4 pi^2 nu), "
-       "growing to the fitted time constant of the transient."},
-      {"run.steady_method", "string", "", "fit",
-       "fit (stop when the extrapolated u_inf of u = u_inf - A exp(-t/tau) has converged) or plain (two "
-       "consecutive window means agree)."},
-      {"run.guard_interval", "integer", "", "20", "Steps between checks for fluid particles inside solids."},
-      {"run.checkpoint_interval", "number", "s", "0 (none)",
-       "poresph run, marching: write a restartable checkpoint every this much simulated time (the last two are "
-       "kept; poresph run CASE --restart DIR continues)."},
-      {"run.checkpoint_wall_interval", "number", "s", "0 (none)",
-       "poresph run: write a checkpoint every this many seconds of wall-clock time (marching or steady solver)."},
-      {"output.sample_interval", "number", "s", "end_time / 200, at most window / 5",
-       "Interval of the time-series rows."},
-      {"output.snapshot_interval", "number", "s", "0 (none)",
-       "Interval of HDF5 snapshots (snapshots.xmf for ParaView); the steady solver writes one, of its answer, when "
-       "set."},
-      {"output.grid_fields", "boolean", "", "true",
-       "With each snapshot, velocity and pressure on the particle lattice's points (fields.xmf for ParaView)."},
-      {"output.plane_velocities", "boolean", "", "false",
-       "Sample the paper's plane averages (the fluid of the lattice row nearest the first grain's centre and of the "
-       "row nearest one spacing below it) into the time series."},
-  };
-  return keys;
-}
+// The schema: every key a scene file may hold, in the order of the key
+// reference (cases/README.md, `poresph keys`). A key with a setter is read,
+// validated and echoed (result.json) by the schema loop of load_scene, and its
+// default is the Scene initialiser of its field; the cell, the grains, the
+// image and the spacing are read together by load_scene's geometry code.
+struct Key {
+  std::string path;  // "table.key"; "grain[].key" for arrays of tables
+  std::string type, unit, fallback, doc;
+  std::function<void(Scene&, const toml::node&, const Reader&)> set;
+  std::function<nlohmann::ordered_json(const Scene&)> get;
+};
+const std::vector<Key>& schema();
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
@@ -199,17 +60,17 @@ class Reader {
     throw SceneError(origin_ + ": key '" + key + "': " + what);
   }
 
-  // The node at `key` of `table` (key is the schema path; label what to print).
-  const toml::node* find(const toml::table& table, const std::string& name, const std::string& label) {
-    used_.insert(label);
-    return table.get(name);
-  }
   double number(const toml::node* n, const std::string& label) const {
     if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) {
       if (!std::isfinite(*v)) error(label, "expected a finite number, got " + format_number(*v));
       return *v;
     }
     error(label, "expected a number, got " + type_name(*n));
+  }
+  double positive(const toml::node* n, const std::string& label) const {
+    const double v = number(n, label);
+    if (!(v > 0)) error(label, "expected a positive value, got " + format_number(v));
+    return v;
   }
   long integer(const toml::node* n, const std::string& label) const {
     if (!n->is_integer()) error(label, "expected an integer, got " + type_name(*n));
@@ -253,8 +114,14 @@ class Reader {
     for (const auto& [name, value] : options) list += (list.empty() ? "" : ", ") + name;
     error(label, "expected one of " + list + ", got '" + s + "'");
   }
+  template <class E>
+  E option(const toml::node* n, const std::string& label) const {
+    std::map<std::string, E> options;
+    for (const auto& [name, value] : OptionNames<E>::values) options[name] = value;
+    return choice(n, label, options);
+  }
 
-  // Rejects every key of the file that the parser did not read.
+  // Rejects every key of the file that the schema does not list.
   void check_unknown(const toml::table& root) const {
     std::set<std::string> known;
     for (const auto& k : schema()) known.insert(k.path);
@@ -281,10 +148,8 @@ class Reader {
 
  private:
   static bool known_table(const std::string& t) {
-    for (const auto& k : schema()) {
-      const std::string p = k.path;
-      if (p.substr(0, p.find_first_of(".[")) == t) return true;
-    }
+    for (const auto& k : schema())
+      if (k.path.substr(0, k.path.find_first_of(".[")) == t) return true;
     return false;
   }
   // The closest schema key (edit distance <= 2 on the full path), if any.
@@ -295,8 +160,254 @@ class Reader {
     return best.empty() ? "" : " (did you mean '" + best + "'?)";
   }
   std::string origin_;
-  std::set<std::string> used_;
 };
+
+using json = nlohmann::ordered_json;
+const Scene defaults;
+
+// The shown default: the field's initialiser, and what it means where it
+// stands for a value chosen later ("0 (none)").
+std::string shown(const std::string& value, const char* means) { return means ? value + " (" + means + ")" : value; }
+
+// A key read and validated by load_scene's own code.
+Key given(const char* path, const char* type, const char* unit, const char* fallback, const char* doc) {
+  return {path, type, unit, fallback, doc, nullptr, nullptr};
+}
+
+enum class Bound { Any, Positive, NonNegative };
+Key number(const char* path, const char* unit, double Scene::*field, Bound bound, const char* doc,
+           const char* means = nullptr) {
+  return {path,
+          "number",
+          unit,
+          shown(format_number(defaults.*field), means),
+          doc,
+          [=](Scene& s, const toml::node& n, const Reader& r) {
+            const double v = bound == Bound::Positive ? r.positive(&n, path) : r.number(&n, path);
+            if (bound == Bound::NonNegative && v < 0) r.error(path, "expected a value >= 0, got " + format_number(v));
+            s.*field = v;
+          },
+          [=](const Scene& s) { return json(s.*field); }};
+}
+
+template <class I>
+Key integer(const char* path, I Scene::*field, long lowest, long highest, const char* doc,
+            const char* means = nullptr) {
+  return {path,
+          "integer",
+          "",
+          shown(std::to_string(defaults.*field), means),
+          doc,
+          [=](Scene& s, const toml::node& n, const Reader& r) {
+            const long v = r.integer(&n, path);
+            if (v < lowest || v > highest)
+              r.error(path, "expected " + std::to_string(lowest) + " to " + std::to_string(highest) + ", got " +
+                                std::to_string(v));
+            s.*field = static_cast<I>(v);
+          },
+          [=](const Scene& s) { return json(s.*field); }};
+}
+
+Key boolean(const char* path, bool Scene::*field, const char* doc) {
+  return {path,
+          "boolean",
+          "",
+          defaults.*field ? "true" : "false",
+          doc,
+          [=](Scene& s, const toml::node& n, const Reader& r) { s.*field = r.boolean(&n, path); },
+          [=](const Scene& s) { return json(s.*field); }};
+}
+
+template <class E>
+Key option(const char* path, E Scene::*field, const char* doc) {
+  return {path,
+          "string",
+          "",
+          to_string(defaults.*field),
+          doc,
+          [=](Scene& s, const toml::node& n, const Reader& r) { s.*field = r.option<E>(&n, path); },
+          [=](const Scene& s) { return json(to_string(s.*field)); }};
+}
+
+// A vector of scene.dimension numbers.
+Key vector(const char* path, const char* unit, std::array<double, 3> Scene::*field, const char* doc) {
+  return {path,
+          "array of numbers",
+          unit,
+          format_number((defaults.*field)[0]),
+          doc,
+          [=](Scene& s, const toml::node& n, const Reader& r) { s.*field = r.vector(&n, path, s.dim); },
+          [=](const Scene& s) { return json(std::vector<double>((s.*field).begin(), (s.*field).begin() + s.dim)); }};
+}
+
+const std::vector<Key>& schema() {
+  constexpr long most = std::numeric_limits<int>::max();
+  using B = Bound;
+  static const std::vector<Key> keys = {
+      given("scene.name", "string", "", "file name", "Name used in output and reports."),
+      given("scene.dimension", "integer", "", "required", "2 (circles in a square cell) or 3 (spheres in a box)."),
+      given("cell.size", "array of numbers", "m", "", "Side lengths of the periodic cell, one per dimension."),
+      given("cell.solid_fraction", "number", "", "",
+            "Instead of cell.size: a square/cubic cell around the single grain with this solid fraction "
+            "(at most pi/4 = 0.785 in 2D, pi/6 = 0.5236 in 3D)."),
+      given("grain[].diameter", "number", "m", "required", "Diameter of a circular (2D) or spherical (3D) grain."),
+      given("grain[].centre", "array of numbers", "m", "cell centre", "Centre of the grain."),
+      given("geometry.grains", "string", "", "",
+            "A grain file (relative to the scene file): one grain per line, x, y[, z] and diameter in m, separated by "
+            "commas or spaces; '#' comments and one header line are skipped. Needs cell.size."),
+      given("geometry.lattice", "string", "", "",
+            "A regular array of geometry.grain_diameter grains that sets the cell: square or hexagonal (2D), sc, bcc "
+            "or fcc (3D)."),
+      given("geometry.grain_diameter", "number", "m", "required (lattice)", "Grain diameter of geometry.lattice."),
+      given("geometry.solid_fraction", "number", "", "", "geometry.lattice: the solid fraction that sets the lattice."),
+      given("geometry.lattice_constant", "number", "m", "",
+            "Instead of geometry.solid_fraction: the unit-cell side (hexagonal: the grain spacing; the cell is a x a "
+            "sqrt 3)."),
+      given("geometry.cells", "array of integers", "", "1 per axis", "geometry.lattice: unit cells along each axis."),
+      given("image.file", "string", "", "",
+            "A segmented image (relative to the scene file) that is the cell: one lattice point per voxel (after "
+            "image.coarsen). Replaces cell, resolution and grains."),
+      given("image.format", "string", "", "from the extension",
+            "raw (.raw, .bin, .dat), nrrd (.nrrd, .nhdr: raw encoding, attached or detached data), tiff (.tif, "
+            ".tiff: one page per z slice) or hdf5 (.h5, .hdf5)."),
+      given("image.voxel_size", "number", "m", "required (image)", "Side of one voxel of the file."),
+      given("image.solid_labels", "array of integers", "", "required (or pore_labels)",
+            "Labels of the solid voxels; every other label is pore. PoreSpy and LBPM store solid as 0, PuMA as 1."),
+      given("image.pore_labels", "array of integers", "", "",
+            "Instead of solid_labels: the pore labels; every other is solid."),
+      given("image.size", "array of integers", "", "required (raw)", "raw: voxels along x, y[, z]."),
+      given("image.data_type", "string", "", "uint8", "raw: uint8 or uint16."),
+      given("image.byte_order", "string", "", "little", "raw, uint16: little or big (endian)."),
+      given("image.axis_order", "string", "", "xyz (raw), zyx (hdf5)",
+            "raw and hdf5: the axes from fastest- to slowest-varying in the file: xyz (ImageJ, Avizo, LBPM raw files; "
+            "a numpy array indexed [z, y, x]) or zyx (a numpy array indexed [x, y, z], as PoreSpy's, written by "
+            "tofile or h5py). tiff: x along a row, y down the rows, z the page; nrrd: its first axis is x."),
+      given("image.header_bytes", "integer", "", "0", "raw: bytes to skip before the voxels."),
+      given("image.dataset", "string", "", "the only dataset", "hdf5: path of the dataset."),
+      given("image.crop_origin", "array of integers", "", "0 per axis", "First voxel of the sub-volume to use."),
+      given("image.crop_size", "array of integers", "", "the whole image", "Voxels of the sub-volume along each axis."),
+      given("image.coarsen", "integer", "", "1",
+            "Merge blocks of coarsen^D voxels into one lattice point (solid where more than half is solid)."),
+      given("image.flow_boundary", "string", "", "periodic",
+            "Along the forcing: periodic (as is) or mirror (the image followed by its mirror image, periodic by "
+            "construction; doubles the cell)."),
+      given("image.side_boundary", "string", "", "periodic",
+            "On the faces parallel to the forcing: periodic (as is) or closed (a solid wall one kernel support "
+            "thick)."),
+      given("wall[].axis", "string", "", "required", "Normal of a solid slab: x, y or z."),
+      given("wall[].from", "number", "m", "required", "Slab start along its axis (0 <= from < to <= cell side)."),
+      given("wall[].to", "number", "m", "required", "Slab end along its axis."),
+      given("wall[].velocity", "array of numbers", "m/s", "0", "Prescribed tangential velocity of the slab (Couette)."),
+      given("resolution.spacing", "number", "m", "", "Particle spacing dx; the cell sides must be whole multiples."),
+      given("resolution.per_diameter", "integer", "", "",
+            "Instead of spacing: particles per grain diameter (dx = diameter / value)."),
+      number("fluid.density", "kg/m^3", &Scene::rho0, B::Positive, "Reference density rho0."),
+      number("fluid.viscosity", "Pa s", &Scene::mu, B::Positive, "Dynamic viscosity mu."),
+      // Read with fluid.max_velocity; echoed as the c chosen.
+      {"fluid.sound_speed", "number or \"auto\"", "m/s", format_number(defaults.c),
+       "Artificial sound speed c at rho0 (Tait P0 = rho0 c^2 / 7); auto (fixed particles): Morris et al.'s "
+       "c = sqrt(max(V^2, nu V / L, F L) / 1e-3), for density variations near 0.1 %.",
+       nullptr, [](const Scene& s) { return json(s.c); }},
+      given("fluid.max_velocity", "number", "m/s", "",
+            "Instead of sound_speed: c = 10 * max_velocity (the paper's rule)."),
+      option("fluid.initial", &Scene::initial, "Initial fluid velocity: rest or taylor_green (2D vortex)."),
+      number("fluid.initial_amplitude", "m/s", &Scene::initial_amplitude, B::Any,
+             "Amplitude U0 of the taylor_green initial field."),
+      vector("forcing.body_force", "m/s^2", &Scene::body_force, "Body force per unit mass on the fluid."),
+      option("numerics.kernel", &Scene::kernel, "Smoothing kernel: wendland_c2, cubic_spline or quintic."),
+      number("numerics.h_over_dx", "", &Scene::h_over_dx, B::Positive, "Smoothing length over particle spacing."),
+      option("numerics.wall_model", &Scene::wall_model,
+             "dummy (Adami et al. 2012 extrapolated pressure, mirrored velocity, compression handed back to the fluid) "
+             "or paper (repulsive force + no-slip shear)."),
+      option("numerics.particles", &Scene::particles,
+             "moving (Lagrangian, the paper's), fixed (particles stay on the lattice: unsteady Stokes equations "
+             "without the convective term, for Re << 1; the accurate choice for permeability) or eulerian (fixed, "
+             "with the convective terms: Navier-Stokes, for Re >~ 1)."),
+      option("numerics.grain_volume", &Scene::grain_volume,
+             "matched (grain particles: the shells of lattice points closest to the centre whose volume best matches "
+             "the grain's) or inside (every lattice point inside the grain, the paper's)."),
+      option(
+          "numerics.wall_surface", &Scene::wall_surface,
+          "Dummy walls, grains and slabs: lattice (the no-slip where the lattice's solid particles end, about half "
+          "a spacing beyond them) or exact (at the true surface: the fluid's velocity profile, fitted by a quadratic "
+          "that vanishes there, continued into the solid particles; lattice points within a quarter spacing outside "
+          "a surface are solid; needs grain_volume = inside; images keep lattice)."),
+      option("numerics.viscosity", &Scene::viscosity, "Viscous term: morris (Morris 1997) or cleary (paper eq 6)."),
+      number("numerics.viscous_constant", "", &Scene::viscous_constant, B::Positive, "Cleary's xi (or Morris' factor).",
+             "calibrated on the particle lattice"),
+      number("numerics.eta2_over_h2", "", &Scene::eta2_over_h2, B::Positive,
+             "Regularisation eta^2 / h^2 of the viscous term."),
+      number("numerics.repulsion_strength", "m^2/s^2", &Scene::repulsion_strength, B::Positive,
+             "Strength D of the paper wall model's repulsion.", "c^2"),
+      number("numerics.cfl", "", &Scene::cfl, B::Positive, "Acoustic time-step factor: dt <= cfl h / (c + |v|max)."),
+      number("numerics.viscous_number", "", &Scene::viscous_number, B::Positive,
+             "Viscous time-step factor: dt <= viscous_number h^2 / nu.", "0.0625 with morris, 0.0208 with cleary"),
+      number("numerics.force_number", "", &Scene::force_number, B::Positive,
+             "Force time-step factor: dt <= force_number sqrt(h / |a|max)."),
+      number("numerics.damping_number", "", &Scene::damping_number, B::Positive,
+             "Acoustic-damping time-step factor: dt <= damping_number (nu h^2 / c^4)^(1/3), binding at low "
+             "viscosity."),
+      number("numerics.density_bound", "", &Scene::density_bound, B::Positive,
+             "Stop the run when max |rho / rho0 - 1| exceeds it."),
+      number("numerics.skin", "", &Scene::skin, B::NonNegative,
+             "Neighbour-list skin as a fraction of the support radius."),
+      boolean("numerics.reorder", &Scene::reorder, "Sort particles by cell at each neighbour rebuild."),
+      option("numerics.traversal", &Scene::traversal, "Pair-loop policy: team (a team per cell) or range."),
+      option("numerics.neighbors", &Scene::neighbors,
+             "Neighbour search of the pair loops: verlet (a list, rebuilt when a particle has moved skin/2) or cells."),
+      integer("numerics.anderson_depth", &Scene::anderson_depth, 1, 32,
+              "Steady solver: Anderson history length m (1 to 32)."),
+      boolean("numerics.side_by_side", &Scene::side_by_side,
+              "Steady solver, poresph tensor: solve the D forcings side by side, one force pass serving all (false: "
+              "one after another, with the memory of one)."),
+      integer("numerics.pseudo_steps", &Scene::pseudo_steps, 1, most,
+              "Steady solver: pseudo-time steps per fixed-point map."),
+      number("numerics.pseudo_sound_speed", "m/s", &Scene::pseudo_sound_speed, B::Positive,
+             "Steady solver: sound speed c' of the pseudo-time iteration (changes no steady equation); the default "
+             "overdamps every pressure mode (docs/steady-solver.md).",
+             "nu (pi / L + L / (4 pi K)), L the longest cell side, K the Kozeny-Carman estimate"),
+      option("run.solver", &Scene::solver,
+             "march (integrate in time to end_time or steady state) or steady (fixed particles only: solve for the "
+             "steady state directly, by Anderson-accelerated pseudo-time steps; docs/steady-solver.md)."),
+      number("run.residual_tolerance", "", &Scene::residual_tolerance, B::Positive,
+             "Steady solver: stop when the rms unbalanced acceleration of the fluid is below this fraction of the body "
+             "force (and the estimated error of U_s is below half of run.steady_tolerance, 0.1 % without one)."),
+      integer("run.max_iterations", &Scene::max_iterations, 1, std::numeric_limits<long>::max(),
+              "Steady solver: give up (not converged, exit 5) after this many."),
+      number("run.end_time", "s", &Scene::end_time, B::Positive, "Simulated time to run.", "required with march"),
+      integer("run.max_steps", &Scene::max_steps, 0, std::numeric_limits<long>::max(), "Stop after this many steps.",
+              "none"),
+      number("run.steady_tolerance", "", &Scene::steady_tolerance, B::NonNegative,
+             "Stop when the superficial velocity along the forcing is steady to this relative tolerance.", "off"),
+      number("run.steady_window", "s", &Scene::steady_window, B::Positive, "Averaging window of the steady-state test.",
+             "the cell's slowest viscous decay time L^2 / (4 pi^2 nu), growing to the fitted time constant of the "
+             "transient"),
+      option("run.steady_method", &Scene::steady_method,
+             "fit (stop when the extrapolated u_inf of u = u_inf - A exp(-t/tau) has converged) or plain (two "
+             "consecutive window means agree)."),
+      integer("run.guard_interval", &Scene::guard_interval, 1, 1000000,
+              "Steps between checks for fluid particles inside solids."),
+      number("run.checkpoint_interval", "s", &Scene::checkpoint_interval, B::Positive,
+             "poresph run, marching: write a restartable checkpoint every this much simulated time (the last two are "
+             "kept; poresph run CASE --restart DIR continues).",
+             "none"),
+      number("run.checkpoint_wall_interval", "s", &Scene::checkpoint_wall_interval, B::Positive,
+             "poresph run: write a checkpoint every this many seconds of wall-clock time (marching or steady solver).",
+             "none"),
+      number("output.sample_interval", "s", &Scene::sample_interval, B::Positive, "Interval of the time-series rows.",
+             "end_time / 200, at most the steady window / 5"),
+      number("output.snapshot_interval", "s", &Scene::snapshot_interval, B::Positive,
+             "Interval of HDF5 snapshots (snapshots.xmf for ParaView); the steady solver writes one, of its answer, "
+             "when set.",
+             "none"),
+      boolean("output.grid_fields", &Scene::grid_fields,
+              "With each snapshot, velocity and pressure on the particle lattice's points (fields.xmf for ParaView)."),
+      boolean("output.plane_velocities", &Scene::plane_velocities,
+              "Sample the paper's plane averages (the fluid of the lattice row nearest the first grain's centre and of "
+              "the row nearest one spacing below it) into the time series."),
+  };
+  return keys;
+}
 
 // "a.b=value" -> sets root.a.b to the TOML value (a bare word becomes a string).
 void apply_override(toml::table& root, const std::string& assignment, const std::string& origin) {
@@ -334,7 +445,7 @@ std::string beside(const std::string& scene_file, const std::string& file) {
 // [image]: reads, segments, crops and coarsens the file, applies the
 // boundary treatment along the forcing, and sets the cell and the spacing.
 void read_image_table(Scene& s, Reader& r, const toml::table& t) {
-  auto get = [&](const char* key) { return r.find(t, key, std::string("image.") + key); };
+  auto get = [&](const char* key) { return t.get(key); };
   auto integer_array = [&](const char* key, long lowest) {
     return r.integers(get(key), std::string("image.") + key, s.dim, lowest);
   };
@@ -456,17 +567,6 @@ void read_image_table(Scene& s, Reader& r, const toml::table& t) {
 
 }  // namespace
 
-const char* to_string(KernelType k) {
-  return k == KernelType::CubicSpline ? "cubic_spline" : k == KernelType::WendlandC2 ? "wendland_c2" : "quintic";
-}
-const char* to_string(WallModel w) { return w == WallModel::Dummy ? "dummy" : "paper"; }
-const char* to_string(ViscosityForm v) { return v == ViscosityForm::Morris ? "morris" : "cleary"; }
-const char* to_string(ParticleMotion m) {
-  return m == ParticleMotion::Moving ? "moving" : m == ParticleMotion::Fixed ? "fixed" : "eulerian";
-}
-const char* to_string(InitialField f) { return f == InitialField::Rest ? "rest" : "taylor_green"; }
-const char* to_string(SteadyMethod m) { return m == SteadyMethod::Fit ? "fit" : "plain"; }
-
 namespace {
 
 // Every value of the document as "table.key" (arrays of tables as
@@ -515,9 +615,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     if (const auto* t = n->as_table()) return *t;
     r.error(name, "expected a table");
   };
-  auto get = [&](const char* tname, const char* key) {
-    return r.find(table(tname), key, std::string(tname) + "." + key);
-  };
+  auto get = [&](const char* tname, const char* key) { return table(tname).get(key); };
 
   Scene s;
   std::string stem = path.substr(path.find_last_of('/') + 1);
@@ -530,11 +628,6 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   s.dim = static_cast<int>(dimension);
 
   s.origin = path;
-  auto positive = [&](const toml::node* n, const std::string& label) {
-    const double v = r.number(n, label);
-    if (!(v > 0)) r.error(label, "expected a positive value, got " + format_number(v));
-    return v;
-  };
   const bool has_image = root.get("image") != nullptr;
   if (has_image)
     for (const char* other : {"cell", "resolution", "grain", "geometry", "wall"})
@@ -557,7 +650,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     }
     const auto* d = get("geometry", "grain_diameter");
     if (!d) r.error("geometry.grain_diameter", "missing (the grain diameter of geometry.lattice in m)");
-    preset_diameter = positive(d, "geometry.grain_diameter");
+    preset_diameter = r.positive(d, "geometry.grain_diameter");
     const auto* fraction = get("geometry", "solid_fraction");
     const auto* constant = get("geometry", "lattice_constant");
     if (!fraction == !constant)
@@ -568,7 +661,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
         r.error("geometry.solid_fraction", e.what());
       }
     else
-      preset_constant = positive(constant, "geometry.lattice_constant");
+      preset_constant = r.positive(constant, "geometry.lattice_constant");
     if (auto n = get("geometry", "cells")) preset_cells = r.integers(n, "geometry.cells", s.dim, 1);
   } else {
     for (const char* key : {"grain_diameter", "solid_fraction", "lattice_constant", "cells"})
@@ -585,10 +678,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       const std::string label = "grain[" + std::to_string(i) + "]";
       SolidSpec spec;
       spec.kind = SolidSpec::Sphere;
-      const auto* d = r.find(t, "diameter", label + ".diameter");
+      const auto* d = t.get("diameter");
       if (!d) r.error(label + ".diameter", "missing (expected the grain diameter in m)");
-      spec.diameter = positive(d, label + ".diameter");
-      const auto* c = r.find(t, "centre", label + ".centre");
+      spec.diameter = r.positive(d, label + ".diameter");
+      const auto* c = t.get("centre");
       if (c) spec.centre = r.vector(c, label + ".centre", s.dim);
       grains.emplace_back(spec, c != nullptr);
     }
@@ -645,9 +738,9 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       const std::string label = "wall[" + std::to_string(i) + "]";
       SolidSpec spec;
       spec.kind = SolidSpec::Slab;
-      const auto* axis = r.find(t, "axis", label + ".axis");
-      const auto* from = r.find(t, "from", label + ".from");
-      const auto* to = r.find(t, "to", label + ".to");
+      const auto* axis = t.get("axis");
+      const auto* from = t.get("from");
+      const auto* to = t.get("to");
       if (!axis || !from || !to) r.error(label, "needs axis, from and to");
       std::map<std::string, int> axes{{"x", 0}, {"y", 1}};
       if (s.dim == 3) axes["z"] = 2;
@@ -656,8 +749,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       spec.hi = r.number(to, label + ".to");
       if (!(0 <= spec.lo && spec.lo < spec.hi && spec.hi <= s.box[spec.axis] * (1 + 1e-12)))
         r.error(label + ".to", "expected 0 <= from < to <= cell side " + format_number(s.box[spec.axis]) + " m");
-      if (const auto* v = r.find(t, "velocity", label + ".velocity"))
-        spec.velocity = r.vector(v, label + ".velocity", s.dim);
+      if (const auto* v = t.get("velocity")) spec.velocity = r.vector(v, label + ".velocity", s.dim);
       s.solids.push_back(spec);
     }
   }
@@ -666,7 +758,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   const auto* per = get("resolution", "per_diameter");
   if (spacing && per) r.error("resolution.per_diameter", "give either spacing or per_diameter, not both");
   if (spacing) {
-    s.dx = positive(spacing, "resolution.spacing");
+    s.dx = r.positive(spacing, "resolution.spacing");
   } else if (per) {
     const long k = r.integer(per, "resolution.per_diameter");
     // Per diameter of the first [[grain]], the lattice's grains or the mean of the grain file.
@@ -720,134 +812,40 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
           }
   }
 
-  if (auto n = get("fluid", "density")) s.rho0 = positive(n, "fluid.density");
-  if (auto n = get("fluid", "viscosity")) s.mu = positive(n, "fluid.viscosity");
+  // Every key with a setter, in schema order; then the rules that join keys.
+  for (const auto& key : schema()) {
+    if (!key.set) continue;
+    const auto dot = key.path.find('.');
+    if (const auto* n = table(key.path.substr(0, dot).c_str()).get(key.path.substr(dot + 1))) key.set(s, *n, r);
+  }
   const auto* c = get("fluid", "sound_speed");
   const auto* vmax = get("fluid", "max_velocity");
   if (c && vmax) r.error("fluid.max_velocity", "give either sound_speed or max_velocity, not both");
   const bool auto_c = c && c->is_string();
   if (auto_c && r.string(c, "fluid.sound_speed") != "auto")
     r.error("fluid.sound_speed", "expected a number or \"auto\", got '" + r.string(c, "fluid.sound_speed") + "'");
-  if (c && !auto_c) s.c = positive(c, "fluid.sound_speed");
-  if (vmax) s.c = 10.0 * positive(vmax, "fluid.max_velocity");
-  if (auto n = get("fluid", "initial"))
-    s.initial = r.choice(
-        n, "fluid.initial",
-        std::map<std::string, InitialField>{{"rest", InitialField::Rest}, {"taylor_green", InitialField::TaylorGreen}});
-  if (auto n = get("fluid", "initial_amplitude")) s.initial_amplitude = r.number(n, "fluid.initial_amplitude");
+  if (c && !auto_c) s.c = r.positive(c, "fluid.sound_speed");
+  if (vmax) s.c = 10.0 * r.positive(vmax, "fluid.max_velocity");
   if (s.initial == InitialField::TaylorGreen && s.dim != 2)
     r.error("fluid.initial", "taylor_green needs scene.dimension = 2");
-  if (auto n = get("forcing", "body_force")) s.body_force = r.vector(n, "forcing.body_force", s.dim);
-
-  if (auto n = get("numerics", "kernel"))
-    s.kernel = r.choice(n, "numerics.kernel",
-                        std::map<std::string, KernelType>{{"cubic_spline", KernelType::CubicSpline},
-                                                          {"wendland_c2", KernelType::WendlandC2},
-                                                          {"quintic", KernelType::Quintic}});
-  if (auto n = get("numerics", "h_over_dx")) s.h_over_dx = positive(n, "numerics.h_over_dx");
-  if (auto n = get("numerics", "wall_model"))
-    s.wall = r.choice(n, "numerics.wall_model",
-                      std::map<std::string, WallModel>{{"dummy", WallModel::Dummy}, {"paper", WallModel::Paper}});
-  if (auto n = get("numerics", "particles")) {
-    s.particles = r.choice(n, "numerics.particles",
-                           std::map<std::string, ParticleMotion>{{"moving", ParticleMotion::Moving},
-                                                                 {"fixed", ParticleMotion::Fixed},
-                                                                 {"eulerian", ParticleMotion::Eulerian}});
+  if (s.wall_surface == WallSurface::Exact) {
+    if (s.wall_model != WallModel::Dummy)
+      r.error("numerics.wall_surface", "exact needs numerics.wall_model = \"dummy\"");
+    if (s.grain_volume == GrainVolume::Matched && get("numerics", "grain_volume"))
+      r.error("numerics.wall_surface",
+              "exact puts the no-slip at the true surface: needs numerics.grain_volume = "
+              "\"inside\" (every lattice point inside a grain solid)");
+    s.grain_volume = GrainVolume::Inside;
   }
-  if (auto n = get("numerics", "grain_volume"))
-    s.matched_grain_volume =
-        r.choice(n, "numerics.grain_volume", std::map<std::string, bool>{{"matched", true}, {"inside", false}});
-  if (auto n = get("numerics", "viscosity"))
-    s.viscosity = r.choice(
-        n, "numerics.viscosity",
-        std::map<std::string, ViscosityForm>{{"morris", ViscosityForm::Morris}, {"cleary", ViscosityForm::Cleary}});
-  if (auto n = get("numerics", "wall_surface"))
-    s.exact_surface =
-        r.choice(n, "numerics.wall_surface", std::map<std::string, bool>{{"lattice", false}, {"exact", true}});
-  if (s.exact_surface && s.wall != WallModel::Dummy)
-    r.error("numerics.wall_surface", "exact needs numerics.wall_model = \"dummy\"");
-  if (s.exact_surface && s.matched_grain_volume && get("numerics", "grain_volume"))
-    r.error("numerics.wall_surface",
-            "exact puts the no-slip at the true surface: needs numerics.grain_volume = "
-            "\"inside\" (every lattice point inside a grain solid)");
-  if (s.exact_surface) s.matched_grain_volume = false;
-  if (auto n = get("numerics", "viscous_constant")) s.viscous_constant = positive(n, "numerics.viscous_constant");
-  if (auto n = get("numerics", "eta2_over_h2")) s.eta2_over_h2 = positive(n, "numerics.eta2_over_h2");
-  if (auto n = get("numerics", "repulsion_strength")) s.repulsion_strength = positive(n, "numerics.repulsion_strength");
-  if (auto n = get("numerics", "cfl")) s.cfl = positive(n, "numerics.cfl");
-  if (auto n = get("numerics", "viscous_number")) s.viscous_number = positive(n, "numerics.viscous_number");
-  if (auto n = get("numerics", "force_number")) s.force_number = positive(n, "numerics.force_number");
-  if (auto n = get("numerics", "damping_number")) s.damping_number = positive(n, "numerics.damping_number");
-  if (auto n = get("numerics", "density_bound")) s.density_bound = positive(n, "numerics.density_bound");
-  if (auto n = get("numerics", "skin")) {
-    s.skin = r.number(n, "numerics.skin");
-    if (s.skin < 0) r.error("numerics.skin", "expected a value >= 0");
-  }
-  if (auto n = get("numerics", "reorder")) s.reorder = r.boolean(n, "numerics.reorder");
-  if (auto n = get("numerics", "side_by_side")) s.side_by_side = r.boolean(n, "numerics.side_by_side");
-  if (auto n = get("numerics", "traversal"))
-    s.traversal = r.choice(n, "numerics.traversal",
-                           std::map<std::string, Traversal>{{"team", Traversal::Team}, {"range", Traversal::Range}});
-  if (auto n = get("numerics", "neighbors"))
-    s.neighbors = r.choice(
-        n, "numerics.neighbors",
-        std::map<std::string, NeighborSearch>{{"verlet", NeighborSearch::Verlet}, {"cells", NeighborSearch::Cells}});
-
-  if (auto n = get("run", "solver"))
-    s.solver =
-        r.choice(n, "run.solver",
-                 std::map<std::string, SolverKind>{{"march", SolverKind::March}, {"steady", SolverKind::Steady}});
   if (s.solver == SolverKind::Steady && s.particles != ParticleMotion::Fixed)
     r.error("run.solver",
             "steady needs numerics.particles = \"fixed\" (the steady state of moving or Eulerian "
             "particles is not a fixed point of the marching)");
-  const auto* end = get("run", "end_time");
-  if (!end && s.solver == SolverKind::March) r.error("run.end_time", "missing (expected the simulated time in s)");
-  if (end) s.end_time = positive(end, "run.end_time");
-  if (auto n = get("run", "residual_tolerance")) s.residual_tolerance = positive(n, "run.residual_tolerance");
-  if (auto n = get("run", "max_iterations")) {
-    s.max_iterations = r.integer(n, "run.max_iterations");
-    if (s.max_iterations < 1) r.error("run.max_iterations", "expected at least 1");
-  }
-  if (auto n = get("numerics", "anderson_depth")) {
-    s.anderson_depth = static_cast<int>(r.integer(n, "numerics.anderson_depth"));
-    if (s.anderson_depth < 1 || s.anderson_depth > 32) r.error("numerics.anderson_depth", "expected 1 to 32");
-  }
-  if (auto n = get("numerics", "pseudo_sound_speed")) s.pseudo_sound_speed = positive(n, "numerics.pseudo_sound_speed");
-  if (auto n = get("numerics", "pseudo_steps")) {
-    s.pseudo_steps = static_cast<int>(r.integer(n, "numerics.pseudo_steps"));
-    if (s.pseudo_steps < 1) r.error("numerics.pseudo_steps", "expected at least 1");
-  }
-  if (auto n = get("run", "max_steps")) {
-    s.max_steps = r.integer(n, "run.max_steps");
-    if (s.max_steps < 0) r.error("run.max_steps", "expected 0 (no limit) or more, got " + std::to_string(s.max_steps));
-  }
-  if (auto n = get("run", "guard_interval")) {
-    const long k = r.integer(n, "run.guard_interval");
-    if (k < 1 || k > 1000000) r.error("run.guard_interval", "expected 1 to 1000000 steps, got " + std::to_string(k));
-    s.guard_interval = static_cast<int>(k);
-  }
-  if (auto n = get("run", "steady_tolerance")) {
-    s.steady_tolerance = r.number(n, "run.steady_tolerance");
-    if (s.steady_tolerance < 0) r.error("run.steady_tolerance", "expected a value >= 0 (0: off)");
-  }
-  if (auto n = get("run", "steady_window")) s.steady_window = positive(n, "run.steady_window");
-  if (auto n = get("run", "steady_method"))
-    s.steady_method =
-        r.choice(n, "run.steady_method",
-                 std::map<std::string, SteadyMethod>{{"fit", SteadyMethod::Fit}, {"plain", SteadyMethod::Plain}});
-  if (auto n = get("run", "checkpoint_interval")) {
-    s.checkpoint_interval = positive(n, "run.checkpoint_interval");
-    if (s.solver == SolverKind::Steady)
-      r.error("run.checkpoint_interval",
-              "the steady solver has no simulated time: give run.checkpoint_wall_interval instead");
-  }
-  if (auto n = get("run", "checkpoint_wall_interval"))
-    s.checkpoint_wall_interval = positive(n, "run.checkpoint_wall_interval");
-  if (auto n = get("output", "sample_interval")) s.sample_interval = positive(n, "output.sample_interval");
-  if (auto n = get("output", "snapshot_interval")) s.snapshot_interval = positive(n, "output.snapshot_interval");
-  if (auto n = get("output", "grid_fields")) s.grid_fields = r.boolean(n, "output.grid_fields");
-  if (auto n = get("output", "plane_velocities")) s.plane_velocities = r.boolean(n, "output.plane_velocities");
+  if (!get("run", "end_time") && s.solver == SolverKind::March)
+    r.error("run.end_time", "missing (expected the simulated time in s)");
+  if (get("run", "checkpoint_interval") && s.solver == SolverKind::Steady)
+    r.error("run.checkpoint_interval",
+            "the steady solver has no simulated time: give run.checkpoint_wall_interval instead");
 
   if (has_image) read_image_table(s, r, table("image"));
   if (auto_c) {
@@ -924,7 +922,7 @@ void validate_scene(const Scene& s, const std::string& origin) {
                                           " and its periodic image holds no fluid particle at spacing " +
                                           std::to_string(s.dx) + " m");
       }
-    } else if (s.wall == WallModel::Dummy && g.hi - g.lo < support * (1 - 1e-9)) {
+    } else if (s.wall_model == WallModel::Dummy && g.hi - g.lo < support * (1 - 1e-9)) {
       error("wall[" + std::to_string(i) + "].to", "slab thickness " + std::to_string(g.hi - g.lo) +
                                                       " m is below the kernel support " + std::to_string(support) +
                                                       " m that dummy walls need");
@@ -941,6 +939,46 @@ std::string scene_key_reference() {
   for (const auto& k : schema())
     out << "| `" << k.path << "` | " << k.type << " | " << k.unit << " | " << k.fallback << " | " << k.doc << " |\n";
   return out.str();
+}
+
+nlohmann::ordered_json scene_echo(const Scene& s) {
+  json echo = {{"scene", {{"name", s.name}, {"dimension", s.dim}}},
+               {"cell", {{"size", std::vector<double>(s.box.begin(), s.box.begin() + s.dim)}}},
+               {"resolution", {{"spacing", s.dx}}}};
+  json grains = json::array(), walls = json::array();
+  for (const auto& g : s.solids) {
+    if (g.kind == SolidSpec::Sphere)
+      grains.push_back(
+          {{"diameter", g.diameter}, {"centre", std::vector<double>(g.centre.begin(), g.centre.begin() + s.dim)}});
+    else
+      walls.push_back({{"axis", std::string(1, "xyz"[g.axis])},
+                       {"from", g.lo},
+                       {"to", g.hi},
+                       {"velocity", std::vector<double>(g.velocity.begin(), g.velocity.begin() + s.dim)}});
+  }
+  if (!grains.empty()) echo["grain"] = grains;
+  if (!walls.empty()) echo["wall"] = walls;
+  // The image's keys as the file gives them.
+  for (const auto& [path, text] : s.keys)
+    if (path.rfind("image.", 0) == 0) {
+      const toml::table v = toml::parse("v = " + text);
+      std::ostringstream as_json;
+      as_json << toml::json_formatter{v};
+      echo["image"][path.substr(6)] = json::parse(as_json.str())["v"];
+    }
+  for (const auto& k : schema())
+    if (k.get) {
+      const auto dot = k.path.find('.');
+      echo[k.path.substr(0, dot)][k.path.substr(dot + 1)] = k.get(s);
+    }
+  return echo;
+}
+
+nlohmann::ordered_json scene_units() {
+  json units = json::object();
+  for (const auto& k : schema())
+    if (!k.unit.empty()) units[k.path] = k.unit;
+  return units;
 }
 
 }  // namespace poresph

@@ -1,6 +1,7 @@
 #pragma once
 // Scene files (TOML): parsing with full validation, command-line overrides,
 // and the key reference generated from the same schema the parser uses.
+#include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,11 +39,11 @@ double auto_sound_speed(const Scene& scene);
 // The kernel's support radius 2 h (3 h for the quintic) [m].
 double kernel_support(const Scene& scene);
 
-const char* to_string(KernelType k);
-const char* to_string(WallModel w);
-const char* to_string(ViscosityForm v);
-const char* to_string(ParticleMotion m);
-const char* to_string(InitialField f);
-const char* to_string(SteadyMethod m);
+// The scene as the schema reads it, table by table with the file's key
+// names, every default filled in and the geometry resolved: the cell size,
+// the spacing, every grain and wall, and the image's keys as given (result.json).
+nlohmann::ordered_json scene_echo(const Scene& scene);
+// The unit of every key that has one, by key ("fluid.density": "kg/m^3").
+nlohmann::ordered_json scene_units();
 
 }  // namespace poresph

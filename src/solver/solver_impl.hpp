@@ -51,7 +51,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
              TaitEOS(scene.rho0, scene.c),
              Viscosity<D>{},
              RepulsiveWall<D>{},
-             scene.wall,
+             scene.wall_model,
              0.0,
              0.0,
              scene.particles == ParticleMotion::Eulerian,
@@ -89,7 +89,8 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
   std::vector<Shape<D>> solids;
   if (!scene.image)
     for (const auto& sp : scene.solids) solids.push_back(make_shape<D>(sp));
-  const bool exact = scene.exact_surface && scene.wall == WallModel::Dummy && !solids.empty();
+  const bool exact =
+      scene.wall_surface == WallSurface::Exact && scene.wall_model == WallModel::Dummy && !solids.empty();
   const bool taylor_green = scene.initial == InitialField::TaylorGreen;
   const double U = scene.initial_amplitude, k0 = 2.0 * compat::pi / scene.box[0], k1 = 2.0 * compat::pi / scene.box[1];
   for (int i = 0; i < n; ++i) {

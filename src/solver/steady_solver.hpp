@@ -42,7 +42,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/flow_stats.hpp"
+#include "core/reductions.hpp"
 #include "solver/solver.hpp"
 #include "solver/state_vector.hpp"
 

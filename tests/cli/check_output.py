@@ -29,14 +29,14 @@ assert x.shape == (n, 3), x.shape
 assert abs(float(last.find("Time").get("Value")) - t) < 1e-9
 assert step == result["steps"], (step, result["steps"])
 assert abs(t - result["simulated_time_s"]) < 1e-12
-size = result["scene"]["cell_size_m"]
+size = result["scene"]["cell"]["size"]
 assert np.all(x[:, 0] >= 0) and np.all(x[:, 0] < size[0]) and np.all(x[:, 1] < size[1])
 fluid = kind == 0
 assert fluid.sum() == result["particles"]["fluid"]
-mass = result["scene"]["density_kg_per_m3"] * result["scene"]["spacing_m"] ** result["scene"]["dimension"]
+mass = result["scene"]["fluid"]["density"] * result["scene"]["resolution"]["spacing"] ** result["scene"]["scene"]["dimension"]
 ke = 0.5 * mass * (v[fluid] ** 2).sum()
 assert abs(ke / result["final"]["kinetic_energy_J"] - 1) < 1e-9, (ke, result["final"]["kinetic_energy_J"])
-dev = np.abs(rho[fluid] / result["scene"]["density_kg_per_m3"] - 1).max()
+dev = np.abs(rho[fluid] / result["scene"]["fluid"]["density"] - 1).max()
 assert abs(dev - result["final"]["max_density_deviation"]) < 1e-12
 mean_u = v[fluid, 1].mean()
 # result.json prints 10 significant digits
@@ -52,12 +52,12 @@ assert result["state_readbacks"] <= bound < result["steps"], (result["state_read
 # final row's value is the mean of that row's fluid in the final snapshot.
 planes = [c for c in rows[0] if c.startswith("plane_")]
 if planes:
-    dx = result["scene"]["spacing_m"]
-    force = result["scene"]["body_force_m_per_s2"]
+    dx = result["scene"]["resolution"]["spacing"]
+    force = result["scene"]["forcing"]["body_force"]
     axis = int(np.argmax(np.abs(force)))
     down = 1.0 if force[axis] > 0 else -1.0
-    grain = next(s for s in result["scene"]["solids"] if s.get("grain"))
-    centre, diameter = grain["centre_m"][axis], grain["diameter_m"]
+    grain = result["scene"]["grain"][0]
+    centre, diameter = grain["centre"][axis], grain["diameter"]
     for column, position in zip(planes, [centre, centre + down * (0.5 * diameter + dx)]):
         # The lattice row nearest the plane, downstream on a tie.
         k = position / dx - 0.5
@@ -78,9 +78,9 @@ with h5py.File(f"{run}/{file}", "r") as h5:
     grid_fluid = h5["grid/fluid"][...].ravel() == 1
     dx = h5["grid"].attrs["spacing_m"]
     shape = h5["grid/fluid"].shape[::-1]
-assert grid_fluid.sum() >= result["particles"]["fluid"] * (1 if result["scene"]["particles"] != "moving" else 0.9)
+assert grid_fluid.sum() >= result["particles"]["fluid"] * (1 if result["scene"]["numerics"]["particles"] != "moving" else 0.9)
 assert not np.isnan(grid_v[grid_fluid]).any()
-if result["scene"]["particles"] != "moving":
+if result["scene"]["numerics"]["particles"] != "moving":
     index = np.floor(x[fluid, :2] / dx).astype(int)
     k = index[:, 0] + shape[0] * index[:, 1]
     assert np.array_equal(grid_v[k], v[fluid]), "grid fields differ from the fixed particles' values"

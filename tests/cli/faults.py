@@ -183,7 +183,7 @@ def json_files():
     out = os.path.join(WORK, "json")
     p = run(["run", scene, "-o", out, "--overwrite", "-q", "--set", "run.max_steps=5"])
     r = json.load(open(os.path.join(out, "result.json")))
-    check(p.returncode == 0 and r["scene"]["name"] == 'a "quoted" name\\' and r["scene"]["file"] == scene,
+    check(p.returncode == 0 and r["scene"]["scene"]["name"] == 'a "quoted" name\\' and r["scene_file"] == scene,
           "result.json escapes quotes and backslashes")
     # Five steps are no steady state: the k is reported with a warning.
     check("not a converged answer" in r.get("warning", "") and "warning:" in p.stdout,

@@ -13,7 +13,7 @@ from vtk.numpy_interface import dataset_adapter as dsa
 
 run = sys.argv[1]
 result = json.load(open(f"{run}/result.json"))
-dim = result["scene"]["dimension"]
+dim = result["scene"]["scene"]["dimension"]
 
 
 def last_file(reader):
@@ -70,11 +70,11 @@ for name, dataset in {"velocity_m_per_s": "grid/velocity", "pressure_Pa": "grid/
 fluid_points = int(h5["grid/fluid"][...].sum())
 assert threshold(fields, "fluid", 1) > 0
 # A slice across the forcing through the cell's middle holds flowing fluid.
-force = result["scene"]["body_force_m_per_s2"]
+force = result["scene"]["forcing"]["body_force"]
 axis = int(np.argmax(np.abs(force)))
 s = Slice(Input=fields)
 s.SliceType.Normal = [1.0 if d == axis else 0.0 for d in range(3)]
-s.SliceType.Origin = [0.5 * c for c in result["scene"]["cell_size_m"]] + [0.0] * (3 - dim)
+s.SliceType.Origin = [0.5 * c for c in result["scene"]["cell"]["size"]] + [0.0] * (3 - dim)
 s.UpdatePipeline(time)
 cut = dsa.WrapDataObject(sm.Fetch(s))
 u = np.asarray(cut.PointData["velocity_m_per_s"])[:, axis]

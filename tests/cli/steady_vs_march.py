@@ -26,14 +26,14 @@ def run(name, *settings):
 
 march = run("march", "--set", "run.solver=march", "--set", "run.steady_tolerance=1e-5", "--set", "output.sample_interval=0.001")
 steady = run("steady", "--set", "run.solver=steady")
-tolerance = steady["scene"]["steady_tolerance"]
+tolerance = steady["scene"]["run"]["steady_tolerance"]
 solver = steady["steady_solver"]
 assert steady["status"] == "steady" and solver["converged"], steady["status"]
 assert solver["relative_residual"] < solver["residual_tolerance"], solver
 k_march, k_steady = march["permeability"]["k_m2"], steady["permeability"]["k_m2"]
 difference = k_steady / k_march - 1
 print(
-    f"{steady['scene']['name']}: k steady {k_steady:.7g} m^2 ({solver['force_evaluations']} force evaluations, "
+    f"{steady['scene']['scene']['name']}: k steady {k_steady:.7g} m^2 ({solver['force_evaluations']} force evaluations, "
     f"residual {solver['relative_residual']:.2e}, {steady['wall_time_s']:.2f} s), marched {k_march:.7g} m^2 "
     f"({march['steps']} steps, {march['wall_time_s']:.2f} s): difference {difference:+.2e}, tolerance {tolerance:g}"
 )

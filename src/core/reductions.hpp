@@ -1,5 +1,6 @@
 #pragma once
-// Flow measurements over the fluid particles, reduced on the device.
+// Every reduction over the particles, on the device: flow measurements and
+// the extremes of the fluid's state (one place for an MPI build's allreduce).
 #include <array>
 #include <cmath>
 
@@ -72,6 +73,26 @@ double plane_velocity(const ExecSpace& space, const Particles<D, Mem>& p, double
       },
       sum, count);
   return count ? sum / count : 0.0;
+}
+
+// max |v| [m/s] and max |rho / rho0 - 1| over the fluid.
+struct FluidExtremes {
+  double max_speed = 0.0;
+  double max_density_deviation = 0.0;
+};
+template <int D, class ExecSpace, class Mem>
+FluidExtremes fluid_extremes(const ExecSpace& space, const Particles<D, Mem>& p, double rho0) {
+  const double inv_rho0 = 1.0 / rho0;
+  double v2 = 0.0, dev = 0.0;
+  Kokkos::parallel_reduce(
+      "poresph::fluid_extremes", Kokkos::RangePolicy<ExecSpace>(space, 0, p.n),
+      KOKKOS_LAMBDA(const int i, double& m, double& r) {
+        if (p.type(i) != Fluid) return;
+        m = compat::max(m, norm2(load<D>(p.v, i)));
+        r = compat::max(r, compat::fabs(p.rho(i) * inv_rho0 - 1.0));
+      },
+      Kokkos::Max<double>(v2), Kokkos::Max<double>(dev));
+  return {std::sqrt(v2), dev};
 }
 
 }  // namespace poresph

@@ -5,13 +5,17 @@ against the exact solution: the no-slip position of each wall model.
 usage: wall_offset.py PORESPH [--spacings 8,16,32] [--offsets 0,0.25,0.37,0.5]
                              [--surfaces lattice,exact] [--work DIR]
                              [--max-rms PERCENT] [--min-order P]
+                             [--max-us PERCENT] [--min-us-order P]
 
 With --max-rms it exits 1 when a run's rms velocity error at the finest
 spacing exceeds PERCENT, or a run fails; with --min-order, when the rms error
 falls slower than spacing^P from the second-finest to the finest spacing
-(the test walls.exact_offset).
+(the test walls.exact_offset). --max-us and --min-us-order check the error
+of U_s the same way, but at the coarsest spacing (the test walls.exact_flux).
 
-Per run it prints the error of U_s (superficial velocity, hence of k), the
+Per run it prints the error of U_s (superficial velocity, hence of k, as
+result.json's permeability gives it: over the true fluid region for exact
+walls, the particles' midpoint sum for lattice walls), the
 rms error of the fluid particles' velocities against the exact profile
 (relative to its maximum) and the error of the lattice's midpoint rule for
 U_s on the exact profile (the quadrature part of the U_s error), with the
@@ -38,8 +42,11 @@ ap.add_argument("--work", default=None)
 ap.add_argument("--set", action="append", default=[], help="extra scene overrides")
 ap.add_argument("--max-rms", type=float, default=None)
 ap.add_argument("--min-order", type=float, default=None)
+ap.add_argument("--max-us", type=float, default=None)
+ap.add_argument("--min-us-order", type=float, default=None)
 a = ap.parse_args()
 rms_of = {}  # (spacings, offset, surface) -> rms error [%]
+us_of = {}  # (spacings, offset, surface) -> U_s error [%]
 failed = False
 work = a.work or tempfile.mkdtemp(prefix="wall_offset_")
 os.makedirs(work, exist_ok=True)
@@ -100,7 +107,7 @@ snapshot_interval = 1.0
                 failed = True
                 continue
             r = json.load(open(os.path.join(out, "result.json")))
-            us = r["final"]["superficial_velocity_m_per_s"][0]
+            us = r["permeability"]["superficial_velocity_m_per_s"]
             exact_us = g * W ** 3 / (12 * nu) / Ly
             with h5py.File(os.path.join(out, "snapshot_000000.h5")) as f:
                 fluid = f["type"][...] == 0
@@ -112,23 +119,38 @@ snapshot_interval = 1.0
             rms = np.sqrt(np.mean((u - exact) ** 2)) / umax
             midpoint = exact.sum() * dx * dx / (6 * dx * Ly)
             rms_of[(n, delta, surface)] = 100 * rms
+            us_of[(n, delta, surface)] = 100 * (us / exact_us - 1)
             print(f"{n:>8} {delta:>6} {surface:>8} {100 * (us / exact_us - 1):>+9.3f}% {100 * rms:>9.3f}%"
                   f" {100 * (midpoint / exact_us - 1):>+8.3f}% {r['steady_solver']['iterations']:>6} {wall:>7.2f}")
 
-if a.max_rms is not None or a.min_order is not None:
-    ns = sorted({k[0] for k in rms_of})
-    for (n, delta, surface), e in sorted(rms_of.items()):
-        if n != ns[-1]:
-            continue
-        if a.max_rms is not None and e > a.max_rms:
-            print(f"FAIL: {surface} walls at offset {delta}: rms error {e:.3f} % at {n} spacings > {a.max_rms} %")
+import math
+
+ns = sorted({k[0] for k in rms_of})
+
+
+def order(errors, key, fine, coarse):
+    return math.log(abs(errors[(coarse,) + key]) / abs(errors[(fine,) + key])) / math.log(fine / coarse)
+
+
+for (n, delta, surface), e in sorted(rms_of.items()):
+    key = (delta, surface)
+    if a.max_rms is not None and n == ns[-1] and e > a.max_rms:
+        print(f"FAIL: {surface} walls at offset {delta}: rms error {e:.3f} % at {n} spacings > {a.max_rms} %")
+        failed = True
+    if a.min_order is not None and n == ns[-1] and len(ns) > 1 and (ns[-2],) + key in rms_of:
+        p = order(rms_of, key, ns[-1], ns[-2])
+        print(f"{surface} walls at offset {delta}: rms error falls at order {p:.2f} from {ns[-2]} to {n} spacings")
+        if p < a.min_order:
+            print(f"FAIL: order {p:.2f} < {a.min_order}")
             failed = True
-        coarse = rms_of.get((ns[-2], delta, surface)) if len(ns) > 1 else None
-        if a.min_order is not None and coarse:
-            import math
-            order = math.log(coarse / e) / math.log(n / ns[-2])
-            print(f"{surface} walls at offset {delta}: observed order {order:.2f} from {ns[-2]} to {n} spacings")
-            if order < a.min_order:
-                print(f"FAIL: order {order:.2f} < {a.min_order}")
-                failed = True
-    raise SystemExit(1 if failed else 0)
+    u = us_of[(n, delta, surface)]
+    if a.max_us is not None and n == ns[0] and abs(u) > a.max_us:
+        print(f"FAIL: {surface} walls at offset {delta}: U_s error {u:+.3f} % at {n} spacings beyond {a.max_us} %")
+        failed = True
+    if a.min_us_order is not None and n == ns[1 if len(ns) > 1 else 0] and len(ns) > 1 and (ns[0],) + key in us_of:
+        p = order(us_of, key, ns[1], ns[0])
+        print(f"{surface} walls at offset {delta}: U_s error falls at order {p:.2f} from {ns[0]} to {ns[1]} spacings")
+        if p < a.min_us_order:
+            print(f"FAIL: order {p:.2f} < {a.min_us_order}")
+            failed = True
+raise SystemExit(1 if failed else 0)

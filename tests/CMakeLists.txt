@@ -285,6 +285,11 @@ endforeach()
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 16,32
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.05 --min-order 1.8 --work ${RUNS}/walls_offset)
+# U_s over the true fluid region (analysis/surface_quadrature.hpp): within
+# 0.5 % at 8 spacings across at every offset, falling at order 1.5 or more.
+add_test(NAME ${PORESPH_BACKEND}.walls.exact_flux
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 8,16
+                 --offsets 0,0.25,0.37,0.5 --surfaces exact --max-us 0.5 --min-us-order 1.5 --work ${RUNS}/walls_flux)
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_throat
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${PORESPH_EXE} --fractions 0.7
                  --per-diameter 64 --surfaces exact --max-error 3 --work ${RUNS}/walls_throat)

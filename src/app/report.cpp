@@ -74,17 +74,19 @@ json to_json(const RunReport& r) {
   }
   if (r.fit)
     j["steady_fit"] = {{"u_inf_m_per_s", r.fit->u_inf}, {"sigma_m_per_s", r.fit->sigma}, {"tau_s", r.fit->tau}};
-  if (k.available) {
+  if (darcy.measured) {
     json perm = {{"k_m2", darcy.k},
                  {"k_darcy", darcy.k / darcy_m2},
                  {"k_millidarcy", darcy.k / millidarcy_m2},
                  {"k_interstitial_m2", darcy.k_interstitial},
                  {"superficial_velocity_m_per_s", darcy.superficial},
-                 {"solid_fraction", k.solid_fraction},
-                 {"porosity_nominal", k.porosity_nominal},
-                 {"porosity_discrete", k.porosity_discrete},
+                 {"quadrature", r.quadrature},
                  {"tortuosity", darcy.tortuosity},
                  {"kozeny_carman_m2", darcy.kozeny_carman}};
+    if (k.available)
+      perm.update({{"solid_fraction", k.solid_fraction},
+                   {"porosity_nominal", k.porosity_nominal},
+                   {"porosity_discrete", k.porosity_discrete}});
     if (geo.sauter_diameter > 0) perm["k_over_d2"] = darcy.k / (geo.sauter_diameter * geo.sauter_diameter);
     if (k.reference.k > 0)
       perm.update({{"reference_m2", k.reference.k},
@@ -130,7 +132,7 @@ void print_summary(const RunReport& r) {
                 auto_density_variation);
   std::printf("  final: kinetic energy %.4g %s, max density deviation %.2e\n", r.final_state.kinetic_energy,
               s.dim == 2 ? "J per metre of depth" : "J", r.extremes.max_density_deviation);
-  if (k.available) {
+  if (darcy.measured) {
     std::printf(
         "  permeability (Darcy's law, superficial velocity U_s = %.4g m/s): k = %.4g m^2 = %.4g darcy = %.4g mD\n",
         darcy.superficial, darcy.k, darcy.k / darcy_m2, darcy.k / millidarcy_m2);

@@ -43,6 +43,8 @@ struct RunReport {
   std::optional<SteadyReport> steady;
   std::optional<ExponentialFit> fit;  // the marching's steady-state fit
   DarcyAnalysis darcy;
+  // Where U_s is integrated over (result.json permeability.quadrature).
+  std::string quadrature = "the particles' volumes (midpoint rule)";
 };
 
 nlohmann::ordered_json to_json(const RunReport& report);

@@ -15,6 +15,7 @@
 #include "analysis/references.hpp"
 #include "analysis/regime.hpp"
 #include "analysis/steady_state.hpp"
+#include "analysis/surface_quadrature.hpp"
 #include "app/report.hpp"
 #include "core/config.hpp"
 #include "core/format.hpp"
@@ -240,6 +241,44 @@ struct Outcome {
   Clock::time_point wall_start, loop_start;
 };
 
+// The final velocities of particles fixed on the lattice, at every lattice
+// point (solid points that are no particle: their solid's velocity).
+template <class SolverT>
+LatticeVelocities lattice_velocities(const SolverT& solver) {
+  constexpr int D = SolverT::dimension;
+  const Scene& s = solver.scene();
+  const auto& p = solver.particles();
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.v);
+  auto type = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.type);
+  auto owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.owner);
+  LatticeVelocities L;
+  L.dx = s.dx;
+  long points = 1;
+  for (int d = 0; d < D; ++d) L.n[d] = static_cast<int>(std::lround(s.box[d] / s.dx)), points *= L.n[d];
+  L.v.assign(3 * points, 0.0);
+  L.owner.assign(points, -1);
+  L.fluid.assign(points, 0);
+  for (long k = 0; k < points; ++k) {
+    Vec<D> xk;
+    long c = k;
+    for (int d = 0; d < D; ++d) xk[d] = (c % L.n[d] + 0.5) * s.dx, c /= L.n[d];
+    const Vec<D> vk = solid_velocity<D>(s, xk);
+    for (int d = 0; d < D; ++d) L.v[3 * k + d] = vk[d];
+  }
+  for (int i = 0; i < p.n; ++i) {
+    long k = 0, stride = 1;
+    for (int d = 0; d < D; ++d) {
+      k += stride * static_cast<long>(std::floor(x(i, d) / s.dx));
+      stride *= L.n[d];
+    }
+    for (int d = 0; d < D; ++d) L.v[3 * k + d] = v(i, d);
+    L.owner[k] = owner(i);
+    L.fluid[k] = type(i) == Fluid;
+  }
+  return L;
+}
+
 // Completes a run's result from its final state in the solver's particles,
 // writes result.json and prints the summary.
 template <int D, class Kernel>
@@ -290,6 +329,15 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
     flow.superficial = r.steady ? flow.final_superficial : o.superficial;
     flow.interstitial = along(o.stats.mean);
     flow.mean_speed = o.stats.mean_speed;
+    // Exact walls on the lattice: U_s over the true fluid region. A
+    // marching's steady estimate is scaled by its final state's ratio.
+    if (s.wall_surface == WallSurface::Exact && s.particles != ParticleMotion::Moving && !s.image &&
+        flow.final_superficial != 0.0) {
+      const double surface = along(surface_superficial_velocity<D>(s, lattice_velocities(solver)));
+      flow.superficial *= surface / flow.final_superficial;
+      r.quadrature =
+          "the true fluid region: cut cells at the surface, midpoint with its Euler-Maclaurin term elsewhere";
+    }
   }
   r.darcy = analyse_darcy(s, geo, solver.fluid_count(), flow, result.exit_code == 0);
   const DarcyAnalysis& darcy = r.darcy;

@@ -9,6 +9,8 @@
 namespace poresph {
 
 enum class KernelType { CubicSpline, WendlandC2, Quintic };
+// A kernel's support radius over its smoothing length h.
+constexpr double kernel_support_ratio(KernelType k) { return k == KernelType::Quintic ? 3.0 : 2.0; }
 enum class ViscosityForm { Cleary, Morris };
 enum class WallModel { Paper, Dummy };
 // The particle loop of the pair kernels: a team per cell, or a range over particles.

@@ -17,7 +17,7 @@ KOKKOS_INLINE_FUNCTION double hpow(double h) {
 // Cubic B-spline (Monaghan & Lattanzio 1985), support 2h: the paper's C2 spline.
 template <int D>
 struct CubicSpline {
-  static constexpr double support_ratio = 2.0;
+  static constexpr double support_ratio = kernel_support_ratio(KernelType::CubicSpline);
   double h, inv_h, w_norm, f_norm;
   explicit CubicSpline(double h_) : h(h_), inv_h(1.0 / h_) {
     const double sigma = D == 2 ? 10.0 / (7.0 * compat::pi) : 1.0 / compat::pi;
@@ -47,7 +47,7 @@ struct CubicSpline {
 // Wendland C2 (Wendland 1995) in the support-2h convention.
 template <int D>
 struct WendlandC2 {
-  static constexpr double support_ratio = 2.0;
+  static constexpr double support_ratio = kernel_support_ratio(KernelType::WendlandC2);
   double h, inv_h, w_norm, f_norm;
   explicit WendlandC2(double h_) : h(h_), inv_h(1.0 / h_) {
     const double sigma = D == 2 ? 7.0 / (4.0 * compat::pi) : 21.0 / (16.0 * compat::pi);
@@ -71,7 +71,7 @@ struct WendlandC2 {
 // Quintic spline (Morris 1997), support 3h.
 template <int D>
 struct Quintic {
-  static constexpr double support_ratio = 3.0;
+  static constexpr double support_ratio = kernel_support_ratio(KernelType::Quintic);
   double h, inv_h, w_norm, f_norm;
   explicit Quintic(double h_) : h(h_), inv_h(1.0 / h_) {
     const double sigma = D == 2 ? 7.0 / (478.0 * compat::pi) : 1.0 / (120.0 * compat::pi);

@@ -931,7 +931,7 @@ void validate_scene(const Scene& s, const std::string& origin) {
   if (s.initial == InitialField::TaylorGreen && s.dim != 2) error("fluid.initial", "taylor_green needs dimension 2");
 }
 
-double kernel_support(const Scene& s) { return (s.kernel == KernelType::Quintic ? 3.0 : 2.0) * s.h_over_dx * s.dx; }
+double kernel_support(const Scene& s) { return kernel_support_ratio(s.kernel) * s.h_over_dx * s.dx; }
 
 std::string scene_key_reference() {
   std::ostringstream out;

@@ -279,9 +279,10 @@ foreach(fault options directory disk signals json restart)
            COMMAND /usr/bin/python3 ${CLI_DIR}/faults.py ${PORESPH_EXE} ${RUNS}/faults_${fault} ${fault})
 endforeach()
 # Exact walls (docs/walls.md): plane Poiseuille at offsets to the lattice,
-# second order at every offset, and the square array at solid fraction 0.7
-# (throats 3.8 spacings wide) within 3 % at 64 per diameter (lattice walls:
-# +7.5 %).
+# second order at every offset, and the square arrays at solid fractions 0.6
+# and 0.7 (throats 9.2 and 3.8 spacings wide) within 1 % at 64 per diameter
+# (measured +0.10 and +0.98 %; lattice walls +7.7 and +7.5 %, exact walls with
+# the wall's own velocity in the continuity equation -1.2 and +2.4 %).
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 16,32
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.05 --min-order 1.8 --work ${RUNS}/walls_offset)
@@ -291,8 +292,8 @@ add_test(NAME ${PORESPH_BACKEND}.walls.exact_flux
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 8,16
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-us 0.5 --min-us-order 1.5 --work ${RUNS}/walls_flux)
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_throat
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${PORESPH_EXE} --fractions 0.7
-                 --per-diameter 64 --surfaces exact --max-error 3 --work ${RUNS}/walls_throat)
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${PORESPH_EXE} --fractions 0.6,0.7
+                 --per-diameter 64 --surfaces exact --max-error 1 --work ${RUNS}/walls_throat)
 # The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
 add_test(NAME ${PORESPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${PORESPH_EXE}

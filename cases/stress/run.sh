@@ -49,7 +49,7 @@ case_() {
     [ "$(grep -c . "$out/$name.err")" -eq 1 ] || verdict=FAIL
     measured=$(cut -c1-90 "$out/$name.err")
   elif [ -f "$out/$name/result.json" ]; then
-    measured=$(json "$out/$name/result.json" "'steps %d, max drho/rho %.1e, k error %+.2f %%, Re %.2g, KE drift %.1e' % (r['steps'], r['final']['max_density_deviation'], 100*r.get('permeability',{}).get('relative_error',0), r.get('permeability',{}).get('reynolds',0), drift('kinetic_energy_J'))")
+    measured=$(json "$out/$name/result.json" "'steps %d, max drho/rho %.1e, k error %+.2f %%, Re %.2g, KE drift %.1e' % (r['steps'], r['final']['max_density_deviation'], 100*r.get('permeability',{}).get('relative_error',0), r.get('regime',{}).get('reynolds',0), drift('kinetic_energy_J'))")
     if [ -n "$check" ] && [ "$(json "$out/$name/result.json" "bool($check)")" != "True" ]; then verdict=FAIL; fi
   fi
   [ "$verdict" = pass ] || failures=$((failures + 1))
@@ -87,14 +87,16 @@ case_ low-viscosity 0 "r['final']['max_density_deviation'] < 1e-3" base-2d.toml 
 # growing at 177 /s whatever dt was (stopped at t = 0.055 s) until the dummy
 # particles handed their compression back to the fluid (test LinearModes).
 case_ low-viscosity-6-per-diameter 0 "r['final']['max_density_deviation'] < 1e-3" base-2d.toml --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set resolution.per_diameter=6 --set run.end_time=0.1 --set run.steady_tolerance=0
+# Exact walls marched at low viscosity in 3-spacing throats: bounded to the end.
+case_ low-viscosity-exact-walls 0 "r['steps'] > 40000 and r['final']['max_density_deviation'] < 1e-3" dense-exact-walls.toml
 # Touching spheres (0.5236): fluid trapped at the contacts; stable and bounded.
 case_ touching-spheres 0 "r['final']['max_density_deviation'] < 0.05 and r['permeability']['k_m2'] > 0" base-3d.toml
 if [ $reduced = 0 ]; then
   # Re ~ 100: moving particles stay bounded (since the acoustic-damping
   # limit), and so does Eulerian (fixed with convection) since its convective
   # terms are skew-symmetric (before, it stopped at t = 0.16 s).
-  case_ high-reynolds 0 "r['permeability']['reynolds'] > 10 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
-  case_ high-reynolds-eulerian 0 "r['permeability']['reynolds'] > 10 and r['final']['max_density_deviation'] < 1e-2" base-2d.toml --set numerics.particles=eulerian --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
+  case_ high-reynolds 0 "r['regime']['reynolds'] > 10 and r['final']['max_density_deviation'] < 0.05" base-2d.toml --set numerics.particles=moving --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
+  case_ high-reynolds-eulerian 0 "r['regime']['reynolds'] > 10 and r['final']['max_density_deviation'] < 1e-2" base-2d.toml --set numerics.particles=eulerian --set fluid.viscosity=0.01 --set fluid.sound_speed=50 --set run.end_time=0.2 --set run.steady_tolerance=0
   # 10^5 steps at rest: no drift of mass, energy or mean density.
   case_ long-rest 0 "r['steps'] >= 100000 and r['final']['kinetic_energy_J'] < 1e-20 and r['final']['max_density_deviation'] < 1e-12" base-2d.toml --set "forcing.body_force=[0.0,0.0]" --set run.max_steps=100000 --set run.end_time=100 --set run.steady_tolerance=0
   # 10^5 steps in steady flow on fixed particles: the kinetic energy and the

@@ -70,7 +70,7 @@ struct DensityMomentum {
       const bool fluid_j = !WithSolids || p.type(j) == Fluid;
       // The solid neighbour's terms that do not depend on the field, once per pair.
       const bool dummy_j = !fluid_j && model.wall == WallModel::Dummy;
-      const bool exact_j = dummy_j && p.owner(j) >= 0;
+      const bool continued_j = dummy_j && model.continued_continuity && p.owner(j) >= 0;
       const Vec<D> wall_j = dummy_j ? load<D>(p.v_start, j) : Vec<D>::zero();
       const double w_j = dummy_j ? model.kernel.value(rij) : 0.0;
       const Vec<D> repulsion_j = !fluid_j && !dummy_j ? model.repulsion.accel(r, r2) : Vec<D>::zero();
@@ -91,13 +91,14 @@ struct DensityMomentum {
             // Dummy particles: extrapolated pressure and mirrored velocity in
             // the momentum equation, the wall's own velocity in the continuity
             // equation, plus this particle's share of the dummy's compression
-            // (DummyWallState). Exact walls put their continued profile in
-            // the continuity equation too, so that it takes the divergence of
-            // the one field the momentum equation sees: with the wall's own
-            // velocity there, a flow with components across the fluid-dummy
-            // separations (a throat, not a channel) met a spurious source
-            // next to the surface (docs/walls.md).
-            drho[k] += model.mass * dot(vi[k] - (exact_j ? vj : wall_j), r) * f;
+            // (DummyWallState). That pairing conserves energy, which the
+            // marching needs at low viscosity. The steady solver with exact
+            // walls puts the continued profile in the continuity equation
+            // too, the divergence of the field the momentum equation sees:
+            // with the wall's own velocity, a flow across the fluid-dummy
+            // separations (a throat, not a channel) meets a source next to
+            // the surface, and k swung with the lattice (docs/walls.md).
+            drho[k] += model.mass * dot(vi[k] - (continued_j ? vj : wall_j), r) * f;
             drho[k] += w_j * u.drho(j);
           }
           acc[k] -= (model.mass * (pi_rho2[k] + u.p_over_rho2(j)) * f) * r;
@@ -134,8 +135,8 @@ struct DensityMomentum {
 // continued to the particle's depth d_w. The fluid neighbours' velocities
 // relative to the wall, at distances d_k from the owner's surface, are
 // fitted by weighted least squares (weights W_wk) with u(d) = a d + b d^2,
-// which vanishes at the surface; the particle gets v_wall + a (-d_w) + b d_w^2,
-// in the fluid's continuity equation as in its momentum equation.
+// which vanishes at the surface; the particle gets v_wall + a (-d_w) + b d_w^2
+// (in the steady solver's continuity equation too, DensityMomentum).
 // A plane Poiseuille profile is fitted exactly at any wall offset. The fit
 // is linear (b = 0) where the distances are too alike for the quadratic
 // term (the fit's Gram determinant below 1e-3 of its diagonal product) and

@@ -55,7 +55,8 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
              0.0,
              0.0,
              scene.particles == ParticleMotion::Eulerian,
-             scene.dx} {
+             scene.dx,
+             scene.wall_surface == WallSurface::Exact && scene.solver == SolverKind::Steady} {
   const double h = model_.kernel.h;
   const double eta2 = scene.eta2_over_h2 * h * h;
   // Viscous constant: xi for the Cleary form, a unit factor for Morris. By

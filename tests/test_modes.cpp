@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <complex>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "flows.hpp"
@@ -101,17 +102,23 @@ TEST(LinearModes, DummyWallsDoNotFeedAcousticModesAtLowViscosity) {
   // modes, so any energy the walls feed in shows. Before the dummy particles
   // handed their compression back to the fluid (DummyWallState), a 2.8 kHz
   // mode grew at 177 /s here (97 /s with the "inside" grain, 25.5 /s at 8
-  // per diameter).
-  for (const GrainVolume volume : {GrainVolume::Matched, GrainVolume::Inside}) {
+  // per diameter). Exact walls under the marching keep the wall's own
+  // velocity in the continuity equation: with the continued profile there
+  // (the steady solver's form) a mode grows at 123 /s (docs/walls.md).
+  const std::pair<WallSurface, GrainVolume> walls[] = {{WallSurface::Lattice, GrainVolume::Matched},
+                                                       {WallSurface::Lattice, GrainVolume::Inside},
+                                                       {WallSurface::Exact, GrainVolume::Inside}};
+  for (const auto& [surface, volume] : walls) {
     Scene s = poresph::testing::fixed_grain_2d();
     s.dx = 0.004 / 6;
     s.mu = 0.01;
     s.c = 50.0;
+    s.wall_surface = surface;
     s.grain_volume = volume;
     s.body_force = {0, 0, 0};
     const double growth = largest_growth_rate(s);
-    std::printf("[modes] mu = 0.01 Pa s, c = 50 m/s, 6 per diameter, %s grain: largest growth rate %.3g /s\n",
-                to_string(volume), growth);
+    std::printf("[modes] mu = 0.01 Pa s, c = 50 m/s, 6 per diameter, %s walls, %s grain: largest growth rate %.3g /s\n",
+                to_string(surface), to_string(volume), growth);
     EXPECT_LT(growth, 1e-2);
   }
 }
@@ -124,7 +131,8 @@ TEST(LinearModes, DummyWallsReflectSoundWithoutLossOrGain) {
   // speed, measured on a wall-free periodic box of side 2 L at the same k.
   // A wall that absorbs or feeds energy shows in the decay: the original
   // dummy particles (wall velocity in the continuity equation, nothing handed
-  // back) damped it 1.33 times too fast, at a frequency 4.8 % low.
+  // back) damped it 1.33 times too fast, at a frequency 4.8 % low. Lattice
+  // and exact walls (under the marching).
   const int across = 20;
   const double nu = 1e-5, c = 1.0;
   Scene channel = poresph::testing::channel(2, across, WallModel::Dummy, KernelType::WendlandC2, 1.3, nu, 0.0);
@@ -135,12 +143,16 @@ TEST(LinearModes, DummyWallsReflectSoundWithoutLossOrGain) {
   periodic.solids.clear();
   periodic.box[1] = 2 * L;
   const std::complex<double> free = mode_near(eigenvalues(periodic), c * k);
-  const std::complex<double> walled = mode_near(eigenvalues(channel), free.imag());
   const double decay = nu * k * k / 2;
-  std::printf(
-      "[modes] channel, 20 across: lattice sound speed %.4f c; between the walls frequency / periodic %.4f, "
-      "decay / (nu k^2 / 2) %.4f (periodic %.4f)\n",
-      free.imag() / (c * k), walled.imag() / free.imag(), -walled.real() / decay, -free.real() / decay);
-  EXPECT_NEAR(walled.imag() / free.imag(), 1.0, 0.01);
-  EXPECT_NEAR(-walled.real() / decay, 1.0, 0.05);
+  for (const WallSurface surface : {WallSurface::Lattice, WallSurface::Exact}) {
+    channel.wall_surface = surface;
+    const std::complex<double> walled = mode_near(eigenvalues(channel), free.imag());
+    std::printf(
+        "[modes] channel, 20 across, %s walls: lattice sound speed %.4f c; between the walls frequency / periodic "
+        "%.4f, decay / (nu k^2 / 2) %.4f (periodic %.4f)\n",
+        to_string(surface), free.imag() / (c * k), walled.imag() / free.imag(), -walled.real() / decay,
+        -free.real() / decay);
+    EXPECT_NEAR(walled.imag() / free.imag(), 1.0, 0.01);
+    EXPECT_NEAR(-walled.real() / decay, 1.0, 0.05);
+  }
 }

@@ -115,6 +115,8 @@ add_bad_case(steady_moving "key 'run.solver': steady needs numerics.particles = 
 add_bad_case(auto_sound_speed_moving "key 'fluid.sound_speed': auto needs numerics.particles" --set fluid.sound_speed=auto)
 add_bad_case(bad_sound_speed_word "key 'fluid.sound_speed': expected a number or \"auto\", got 'fast'" --set fluid.sound_speed=fast)
 add_bad_case(wrong_dimension "key 'scene.dimension': expected 2 or 3, got 4" --set scene.dimension=4)
+add_bad_case(continued_marching "key 'numerics.wall_continuity': continued needs numerics.wall_surface = \"exact\" and run.solver = \"steady\""
+             --set numerics.wall_continuity=continued)
 add_test(NAME ${PORESPH_BACKEND}.cli.bad_fraction_above_packing
          COMMAND ${CLI_DIR}/expect.sh 2 "fraction.toml: key 'cell.solid_fraction': expected a value in \\(0, 0.785398\\]"
                  ${PORESPH_EXE} check ${CLI_DIR}/bad/fraction.toml)

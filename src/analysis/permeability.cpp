@@ -23,7 +23,7 @@ DarcyAnalysis analyse_darcy(const Scene& s, const GeometryReport& geo, long flui
     a.k_interstitial = flow.final_superficial != 0.0 ? a.k * flow.interstitial / flow.final_superficial : 0.0;
     a.tortuosity = flow.interstitial != 0.0 ? flow.mean_speed / flow.interstitial : 0.0;
   }
-  a.kozeny_carman = kozeny_carman(geo.porosity, geo.specific_surface);
+  a.kozeny_carman = kozeny_carman(medium_porosity(geo, s), geo.specific_surface);
   a.regime = flow_regime(s.rho0, s.mu, s.c, geo.sauter_diameter, a.interstitial, a.superficial, a.k, flow.max_speed);
   return a;
 }

@@ -331,8 +331,7 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
     flow.mean_speed = o.stats.mean_speed;
     // Exact walls on the lattice: U_s over the true fluid region. A
     // marching's steady estimate is scaled by its final state's ratio.
-    if (s.wall_surface == WallSurface::Exact && s.particles != ParticleMotion::Moving && !s.image &&
-        flow.final_superficial != 0.0) {
+    if (exact_walls(s) && s.particles != ParticleMotion::Moving && flow.final_superficial != 0.0) {
       const double surface = along(surface_superficial_velocity<D>(s, lattice_velocities(solver)));
       flow.superficial *= surface / flow.final_superficial;
       r.quadrature =
@@ -354,7 +353,7 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
   }
   result.reynolds = darcy.regime.reynolds;
   result.mach = darcy.regime.mach;
-  result.porosity = geo.porosity;
+  result.porosity = medium_porosity(geo, s);
   result.specific_surface = geo.specific_surface;
   result.sauter_diameter = geo.sauter_diameter;
 
@@ -624,6 +623,8 @@ std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Sc
     for (std::size_t i : {std::size_t(0), m / 4, m / 2, 3 * m / 4, m - 1})
       if (i < m) msg << " " << history[f][i] << " (" << i << ")";
     msg << "; estimated error of U_s " << r[f].last.error_estimate << " m/s";
+    if (continued_continuity(s))
+      msg << " (exact walls: numerics.wall_continuity = \"wall\" converges in random packings, docs/walls.md)";
     r[f].diagnosis = msg.str();
   }
   return r;
@@ -667,10 +668,11 @@ std::vector<RunResult> run_steady(const Scene& base, const std::vector<Forcing>&
     // reorders them).
     if (restart) solver.restore(restart->state);
     auto loop_start = Clock::now();
-    SteadySolver<D, Kernel> steady(solver,
-                                   {base.anderson_depth, base.pseudo_steps, base.pseudo_sound_speed,
-                                    kozeny_carman(geometry.report.porosity, geometry.report.specific_surface)},
-                                   forces);
+    SteadySolver<D, Kernel> steady(
+        solver,
+        {base.anderson_depth, base.pseudo_steps, base.pseudo_sound_speed,
+         kozeny_carman(medium_porosity(geometry.report, scenes[0]), geometry.report.specific_surface)},
+        forces);
     // Checkpoints (poresph run: one forcing) after an iteration, when due
     // and when a signal stops the run.
     SteadyLoop loop;
@@ -830,9 +832,10 @@ void plan(const Scene& s, const Geometry& geometry) {
   for (int d = 0; d < D; ++d) g += s.body_force[d] * s.body_force[d];
   g = std::sqrt(g);
   const Reference ref = exact_reference(s);
-  const double k_kc = kozeny_carman(geo.porosity, geo.specific_surface);
+  const double porosity = medium_porosity(geo, s);
+  const double k_kc = kozeny_carman(porosity, geo.specific_surface);
   const double k = ref.k > 0 ? ref.k : k_kc;
-  const double u_s = k * s.rho0 * g / s.mu, u_i = u_s / geo.porosity;
+  const double u_s = k * s.rho0 * g / s.mu, u_i = u_s / porosity;
   // A pore's peak speed is about twice its mean (plane Poiseuille: 1.5).
   const Regime regime = flow_regime(s.rho0, s.mu, s.c, geo.sauter_diameter, u_i, u_s, k, 2 * u_i);
   std::printf("  plan:\n");
@@ -891,8 +894,7 @@ void plan(const Scene& s, const Geometry& geometry) {
     // or the cell's slowest viscous mode 1 / (nu k_min^2), the longer.
     double longest = 0.0;
     for (int d = 0; d < D; ++d) longest = std::max(longest, s.box[d]);
-    const double tau =
-        std::max(s.rho0 * k / (s.mu * geo.porosity), longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu));
+    const double tau = std::max(s.rho0 * k / (s.mu * porosity), longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu));
     const double t_steady = std::min(s.end_time, tau * std::log(1 / s.steady_tolerance));
     std::printf(
         "    to steady state (run.steady_tolerance = %g): about %.3g s simulated (decay time %.3g s), "

@@ -37,6 +37,9 @@ enum class GrainVolume { Matched, Inside };
 // Dummy walls' no-slip: where the lattice's solid particles end, or at the
 // analytic grains' and slabs' true surface (docs/walls.md).
 enum class WallSurface { Lattice, Exact };
+// Exact walls: the velocity of a dummy particle in the fluid's continuity
+// equation, the wall's own (energy-conserving) or the continued profile.
+enum class WallContinuity { Wall, Continued };
 
 template <class E>
 struct OptionNames;
@@ -91,6 +94,11 @@ struct OptionNames<GrainVolume> {
 template <>
 struct OptionNames<WallSurface> {
   static constexpr Names<WallSurface, 2> values{{{"lattice", WallSurface::Lattice}, {"exact", WallSurface::Exact}}};
+};
+template <>
+struct OptionNames<WallContinuity> {
+  static constexpr Names<WallContinuity, 2> values{
+      {{"wall", WallContinuity::Wall}, {"continued", WallContinuity::Continued}}};
 };
 
 // The scene file's name of an option value.

@@ -99,7 +99,7 @@ PoreGrid tag(const Scene& s, long& vanished) {
   // solid too, so that no fluid particle's extrapolation divides by a
   // vanishing distance (Shape::extrapolation; its velocity there is then
   // interpolated, exactly for a linear profile).
-  const double margin = s.wall_surface == WallSurface::Exact ? exact_surface_margin * s.dx : 0.0;
+  const double margin = exact_walls(s) ? exact_surface_margin * s.dx : 0.0;
   for (const auto& sp : s.solids) {
     if (sp.kind == SolidSpec::Sphere) {
       Ball ball{sp.centre, 0.5 * sp.diameter + margin};
@@ -412,6 +412,10 @@ Geometry build_geometry(const Scene& s, double support) {
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (r.fluid == 0 && r.percolates) throw SceneError(s.origin + ": the scene holds no fluid particle");
   return geo;
+}
+
+double medium_porosity(const GeometryReport& r, const Scene& s) {
+  return exact_walls(s) && r.porosity_given >= 0 ? r.porosity_given : r.porosity;
 }
 
 double kozeny_carman(double porosity, double specific_surface) {

@@ -73,6 +73,11 @@ Geometry build_geometry(const Scene& scene, double support);
 // below the minimum) begin with "warning:".
 std::vector<std::string> describe(const GeometryReport& report, const Scene& scene);
 
+// The porosity of the medium whose k a run measures: with exact walls the
+// true surfaces' (porosity_given: the lattice's fluid fraction leaves out the
+// quarter-spacing margin), else the lattice's fluid fraction.
+double medium_porosity(const GeometryReport& report, const Scene& scene);
+
 // Kozeny-Carman k = porosity^3 / (5 S^2) with the specific surface S per
 // cell volume (for spheres 180 (1 - porosity)^2 / (porosity^3 d^2)) [m^2].
 double kozeny_carman(double porosity, double specific_surface);

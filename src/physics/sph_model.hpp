@@ -23,9 +23,9 @@ struct SphModel {
   // Exact walls: solid particles deeper than this [m] continue the fluid's
   // profile linearly, shallower ones quadratically (DummyWallState).
   double fit_depth;
-  // Exact walls under the steady solver: the fluid's continuity equation
-  // takes the dummies' continued profile, not the wall's own velocity
-  // (DensityMomentum).
+  // numerics.wall_continuity = "continued" (exact walls, steady solver): the
+  // fluid's continuity equation takes the dummies' continued profile, not
+  // the wall's own velocity (DensityMomentum).
   bool continued_continuity;
 };
 

@@ -58,8 +58,11 @@ struct Scene {
   ParticleMotion particles = ParticleMotion::Moving;
   GrainVolume grain_volume = GrainVolume::Matched;
   // Exact: the fluid's profile fitted to vanish at the true surface and
-  // continued into the solid (DummyWallState).
+  // continued into the solid (DummyWallState); in effect per exact_walls().
   WallSurface wall_surface = WallSurface::Lattice;
+  // Exact walls under the steady solver; the marching and lattice walls
+  // take the wall's own velocity.
+  WallContinuity wall_continuity = WallContinuity::Continued;
   ViscosityForm viscosity = ViscosityForm::Morris;
   double viscous_constant = 0.0;    // Cleary's xi or Morris' factor; 0 calibrates it on the lattice
   double eta2_over_h2 = 0.01;       // eta^2 / h^2
@@ -104,5 +107,18 @@ struct Scene {
   bool grid_fields = true;         // snapshots carry velocity and pressure on the lattice's points
   bool plane_velocities = false;   // sample the paper's two plane averages
 };
+
+// Exact walls are in effect: dummy walls on analytic grains or slabs with
+// wall_surface = exact (an image's true surface is the voxel face, where
+// lattice walls put it).
+inline bool exact_walls(const Scene& s) {
+  return s.wall_surface == WallSurface::Exact && s.wall_model == WallModel::Dummy && !s.image && !s.solids.empty();
+}
+
+// The fluid's continuity equation sees a dummy particle's continued profile
+// (numerics.wall_continuity = "continued"), not the wall's own velocity.
+inline bool continued_continuity(const Scene& s) {
+  return exact_walls(s) && s.solver == SolverKind::Steady && s.wall_continuity == WallContinuity::Continued;
+}
 
 }  // namespace poresph

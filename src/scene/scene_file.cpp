@@ -332,6 +332,12 @@ const std::vector<Key>& schema() {
           "a spacing beyond them) or exact (at the true surface: the fluid's velocity profile, fitted by a quadratic "
           "that vanishes there, continued into the solid particles; lattice points within a quarter spacing outside "
           "a surface are solid; needs grain_volume = inside; images keep lattice)."),
+      option("numerics.wall_continuity", &Scene::wall_continuity,
+             "Exact walls, steady solver: the velocity of a solid particle in the fluid's continuity equation, "
+             "continued (the continued profile, the field the momentum equation sees: the accurate choice in "
+             "ordered arrays' narrow throats; it does not converge in random packings) or wall (the wall's own, "
+             "with the compression handed back: energy-conserving, the marching's and lattice walls' choice, "
+             "converges in packings; docs/walls.md)."),
       option("numerics.viscosity", &Scene::viscosity, "Viscous term: morris (Morris 1997) or cleary (paper eq 6)."),
       number("numerics.viscous_constant", "", &Scene::viscous_constant, B::Positive, "Cleary's xi (or Morris' factor).",
              "calibrated on the particle lattice"),
@@ -836,6 +842,14 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
               "exact puts the no-slip at the true surface: needs numerics.grain_volume = "
               "\"inside\" (every lattice point inside a grain solid)");
     s.grain_volume = GrainVolume::Inside;
+  }
+  if (s.wall_continuity == WallContinuity::Continued &&
+      (s.wall_surface != WallSurface::Exact || s.solver != SolverKind::Steady)) {
+    if (get("numerics", "wall_continuity"))
+      r.error("numerics.wall_continuity",
+              "continued needs numerics.wall_surface = \"exact\" and run.solver = \"steady\" (marching with it, "
+              "the cell's acoustic modes grow: docs/walls.md)");
+    s.wall_continuity = WallContinuity::Wall;
   }
   if (s.solver == SolverKind::Steady && s.particles != ParticleMotion::Fixed)
     r.error("run.solver",

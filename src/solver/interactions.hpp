@@ -93,11 +93,13 @@ struct DensityMomentum {
             // equation, plus this particle's share of the dummy's compression
             // (DummyWallState). That pairing conserves energy, which the
             // marching needs at low viscosity. The steady solver with exact
-            // walls puts the continued profile in the continuity equation
-            // too, the divergence of the field the momentum equation sees:
-            // with the wall's own velocity, a flow across the fluid-dummy
-            // separations (a throat, not a channel) meets a source next to
-            // the surface, and k swung with the lattice (docs/walls.md).
+            // walls can put the continued profile in the continuity equation
+            // too (numerics.wall_continuity), the divergence of the field the
+            // momentum equation sees: with the wall's own velocity, a flow
+            // across the fluid-dummy separations (a throat, not a channel)
+            // meets a source next to the surface, and k swung with the
+            // lattice in ordered arrays; in random packings it does not
+            // converge (docs/walls.md).
             drho[k] += model.mass * dot(vi[k] - (continued_j ? vj : wall_j), r) * f;
             drho[k] += w_j * u.drho(j);
           }
@@ -136,7 +138,8 @@ struct DensityMomentum {
 // relative to the wall, at distances d_k from the owner's surface, are
 // fitted by weighted least squares (weights W_wk) with u(d) = a d + b d^2,
 // which vanishes at the surface; the particle gets v_wall + a (-d_w) + b d_w^2
-// (in the steady solver's continuity equation too, DensityMomentum).
+// (with numerics.wall_continuity = "continued" in the steady solver's
+// continuity equation too, DensityMomentum).
 // A plane Poiseuille profile is fitted exactly at any wall offset. The fit
 // is linear (b = 0) where the distances are too alike for the quadratic
 // term (the fit's Gram determinant below 1e-3 of its diagonal product) and

@@ -56,7 +56,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
              0.0,
              scene.particles == ParticleMotion::Eulerian,
              scene.dx,
-             scene.wall_surface == WallSurface::Exact && scene.solver == SolverKind::Steady} {
+             continued_continuity(scene)} {
   const double h = model_.kernel.h;
   const double eta2 = scene.eta2_over_h2 * h * h;
   // Viscous constant: xi for the Cleary form, a unit factor for Morris. By
@@ -90,8 +90,7 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
   std::vector<Shape<D>> solids;
   if (!scene.image)
     for (const auto& sp : scene.solids) solids.push_back(make_shape<D>(sp));
-  const bool exact =
-      scene.wall_surface == WallSurface::Exact && scene.wall_model == WallModel::Dummy && !solids.empty();
+  const bool exact = exact_walls(scene);
   const bool taylor_green = scene.initial == InitialField::TaylorGreen;
   const double U = scene.initial_amplitude, k0 = 2.0 * compat::pi / scene.box[0], k1 = 2.0 * compat::pi / scene.box[1];
   for (int i = 0; i < n; ++i) {

@@ -466,6 +466,23 @@ def packing():
         print(f"porosity {porosity}: k = {k:.4e} m^2, Kozeny-Carman {kc:.4e} m^2, k / k_KC = {k / kc:.3f}, "
               f"{r['wall_time_s']:.1f} s")
         check(0.5 < k / kc < KC_BAND, f"porosity {porosity}: k / k_KC = {k / kc:.2f} within (0.5, {KC_BAND})")
+    # Exact walls with the wall's own velocity in the continuity equation
+    # converge there and lie near Kozeny-Carman with the true porosity (1.16
+    # measured; 1.17 and 1.11 at 6 and 10 per diameter, docs/walls.md); with
+    # the continued profile the steady solve does not converge (exit 5).
+    out = os.path.join(WORK, "runs", "pack0.4-exact")
+    run(["run", os.path.join(here, "pack-3d-0.4.toml"), "-o", out, "--overwrite", "-q", "--set",
+         "numerics.wall_surface=exact", "--set", "numerics.grain_volume=inside", "--set",
+         "numerics.wall_continuity=wall"])
+    r = json.load(open(os.path.join(out, "result.json")))
+    k, kc = r["permeability"]["k_m2"], r["permeability"]["kozeny_carman_m2"]
+    g = r["geometry"]
+    kc_true = g["porosity_given"] ** 3 / (5 * g["specific_surface_per_m"] ** 2)
+    print(f"porosity 0.4, exact walls: k = {k:.4e} m^2, Kozeny-Carman {kc:.4e} m^2 (porosity "
+          f"{g['porosity_given']:.4f}; {g['porosity']:.4f} on the lattice), k / k_KC = {k / kc:.3f}, "
+          f"{r['wall_time_s']:.1f} s")
+    check(abs(kc / kc_true - 1) < 1e-9, "exact walls: Kozeny-Carman with the true porosity")
+    check(0.8 < k / kc < 1.5, f"porosity 0.4, exact walls: k / k_KC = {k / kc:.2f} within (0.8, 1.5)")
 
 
 {"readers": readers, "malformed": malformed, "supercell": supercell, "symmetry": symmetry, "exact": exact,

@@ -96,9 +96,8 @@ PoreGrid tag(const Scene& s, long& vanished) {
   }
   g.point.assign(g.size(), GridPoint::Fluid);
   // Exact walls: a point within a quarter spacing outside a surface is
-  // solid too, so that no fluid particle's extrapolation divides by a
-  // vanishing distance (Shape::extrapolation; its velocity there is then
-  // interpolated, exactly for a linear profile).
+  // solid too, so that no fluid particle sits on it (that point's velocity
+  // is then the fitted profile's, interpolated: DummyWallState).
   const double margin = exact_walls(s) ? exact_surface_margin * s.dx : 0.0;
   for (const auto& sp : s.solids) {
     if (sp.kind == SolidSpec::Sphere) {

@@ -1,5 +1,6 @@
 // Solver benchmarks on a periodic cell with one grain at solid fraction 0.2
-// (h = 1.3 dx, Wendland C2, dummy walls), about 1e4, 1e5 and 1e6 particles.
+// (h = 1.3 dx, Wendland C2, dummy walls with the no-slip where the lattice
+// ends, as docs/performance.md measured), about 1e4, 1e5 and 1e6 particles.
 // Arguments: particles per side, traversal (0 team, 1 range), reorder (0/1),
 // neighbour search (0 Verlet list, 1 cell stencil).
 #include <benchmark/benchmark.h>
@@ -33,6 +34,7 @@ Scene bench_scene(int dim, int n, bool range, bool reorder, bool cells, bool gra
   s.reorder = reorder;
   s.neighbors = cells ? NeighborSearch::Cells : NeighborSearch::Verlet;
   s.end_time = 1.0;
+  s.wall_surface = WallSurface::Lattice;
   return s;
 }
 

@@ -115,8 +115,10 @@ add_bad_case(steady_moving "key 'run.solver': steady needs numerics.particles = 
 add_bad_case(auto_sound_speed_moving "key 'fluid.sound_speed': auto needs numerics.particles" --set fluid.sound_speed=auto)
 add_bad_case(bad_sound_speed_word "key 'fluid.sound_speed': expected a number or \"auto\", got 'fast'" --set fluid.sound_speed=fast)
 add_bad_case(wrong_dimension "key 'scene.dimension': expected 2 or 3, got 4" --set scene.dimension=4)
-add_bad_case(continued_marching "key 'numerics.wall_continuity': continued needs numerics.wall_surface = \"exact\" and run.solver = \"steady\""
+add_bad_case(continued_marching "key 'numerics.wall_continuity': continued needs exact walls \\(numerics.wall_surface = \"exact\", grains or slabs\\) and run.solver = \"steady\""
              --set numerics.wall_continuity=continued)
+add_bad_case(matched_exact "key 'numerics.grain_volume': matched needs numerics.wall_surface = \"lattice\""
+             --set numerics.grain_volume=matched)
 add_test(NAME ${PORESPH_BACKEND}.cli.bad_fraction_above_packing
          COMMAND ${CLI_DIR}/expect.sh 2 "fraction.toml: key 'cell.solid_fraction': expected a value in \\(0, 0.785398\\]"
                  ${PORESPH_EXE} check ${CLI_DIR}/bad/fraction.toml)
@@ -246,11 +248,10 @@ set_tests_properties(${PORESPH_BACKEND}.cli.steady_not_converged_result PROPERTI
 # Too low a sound speed (PySPH's lattice_cylinders at c = 4e-4 m/s, below its
 # 5e-4): the steady state passes the density bound and the diagnosis names
 # the sound speed Morris et al.'s criteria ask for; fluid.sound_speed = "auto"
-# picks one. The density converges slower than the momentum (at 5e-4 m/s its
-# deviation is 0.042 at the default residual tolerance, 0.062 converged), so
-# the case sits well past the bound.
+# picks one. The steady state's deviation at 4e-4 m/s is 0.10 with the
+# default exact walls (0.062 with lattice walls), well past the bound.
 add_test(NAME ${PORESPH_BACKEND}.cli.sound_speed_hint
-         COMMAND ${CLI_DIR}/expect.sh 3 "steady state with density deviation 0.0[6-9][0-9]* beyond the bound.*the sound speed c = 0.0004 m/s is too low.*fluid.sound_speed = 0.0012[0-9] m/s keeps delta near 0.01"
+         COMMAND ${CLI_DIR}/expect.sh 3 "steady state with density deviation 0\\.(0[6-9]|1)[0-9]* beyond the bound.*the sound speed c = 0.0004 m/s is too low.*fluid.sound_speed = 0.0012[0-9] m/s keeps delta near 0.01"
                  ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/lattice-cylinders-pysph.toml --set numerics.particles=fixed
                  --set run.solver=steady --set fluid.sound_speed=0.0004 -o ${RUNS}/sound_speed_hint --overwrite --quiet)
 add_test(NAME ${PORESPH_BACKEND}.cli.sound_speed_auto
@@ -283,8 +284,9 @@ endforeach()
 # Exact walls (docs/walls.md): plane Poiseuille at offsets to the lattice,
 # second order at every offset, and the square arrays at solid fractions 0.6
 # and 0.7 (throats 9.2 and 3.8 spacings wide) within 1 % at 64 per diameter
-# (measured +0.10 and +0.98 %; lattice walls +7.7 and +7.5 %, exact walls with
-# the wall's own velocity in the continuity equation -1.2 and +2.4 %).
+# with the continued profile in the continuity equation (measured +0.10 and
+# +0.98 %; lattice walls +7.7 and +7.5 %, the default wall pairing -1.2 and
+# +2.4 %).
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 16,32
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.05 --min-order 1.8 --work ${RUNS}/walls_offset)
@@ -295,7 +297,8 @@ add_test(NAME ${PORESPH_BACKEND}.walls.exact_flux
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-us 0.5 --min-us-order 1.5 --work ${RUNS}/walls_flux)
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_throat
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${PORESPH_EXE} --fractions 0.6,0.7
-                 --per-diameter 64 --surfaces exact --max-error 1 --work ${RUNS}/walls_throat)
+                 --per-diameter 64 --surfaces exact --set numerics.wall_continuity=continued --max-error 1
+                 --work ${RUNS}/walls_throat)
 # The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
 add_test(NAME ${PORESPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${PORESPH_EXE}

@@ -17,6 +17,7 @@ template <int D>
 void grain_volume(int per_diameter, double fraction) {
   Scene s;
   s.dim = D;
+  s.wall_surface = WallSurface::Lattice;  // exact walls take every point inside
   const double diameter = 1.0;
   s.dx = diameter / per_diameter;
   const double side =

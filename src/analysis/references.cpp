@@ -148,8 +148,9 @@ PermeabilityComparison compare_permeability(const Scene& s, long nfluid, long ns
   k.porosity_nominal = 1 - k.solid_fraction;
   k.porosity_discrete = nfluid * std::pow(s.dx, D) / volume;
   k.reference = exact_reference(s);
-  if (k.reference.k > 0) {
-    // The same cell around a grain of the particles' volume.
+  if (k.reference.k > 0 && !exact_walls(s)) {
+    // The same cell around a grain of the particles' volume (lattice walls:
+    // exact walls put the no-slip at the true surface).
     k.discrete_solid_fraction = nsolid * std::pow(s.dx, D) / volume;
     const double d_equivalent = diameter * std::pow(k.discrete_solid_fraction / k.solid_fraction, 1.0 / D);
     try {

@@ -35,8 +35,9 @@ struct PermeabilityComparison {
   bool available = false;
   double porosity_discrete = 0, porosity_nominal = 0, solid_fraction = 0;
   Reference reference{0, ""};
-  // The same reference at the solid fraction of the grain's particles
-  // (n_solid dx^D / V): the flow error without the lattice's shape error.
+  // Lattice walls: the same reference at the solid fraction of the grain's
+  // particles (n_solid dx^D / V), the flow error without the lattice's shape
+  // error.
   double discrete_solid_fraction = 0, reference_discrete = 0;
 };
 PermeabilityComparison compare_permeability(const Scene& scene, long fluid_particles, long solid_points);

@@ -95,14 +95,16 @@ PoreGrid tag(const Scene& s, long& vanished) {
     return g;
   }
   g.point.assign(g.size(), GridPoint::Fluid);
-  // Exact walls: a point within a quarter spacing outside a surface is
-  // solid too, so that no fluid particle sits on it (that point's velocity
-  // is then the fitted profile's, interpolated: DummyWallState).
-  const double margin = exact_walls(s) ? exact_surface_margin * s.dx : 0.0;
+  // Exact walls: every point inside a grain is solid (grain_volume is
+  // lattice walls' choice), and so is a point within a quarter spacing
+  // outside a surface, so that no fluid particle sits on it (that point's
+  // velocity is then the fitted profile's, interpolated: DummyWallState).
+  const bool exact = exact_walls(s);
+  const double margin = exact ? exact_surface_margin * s.dx : 0.0;
   for (const auto& sp : s.solids) {
     if (sp.kind == SolidSpec::Sphere) {
       Ball ball{sp.centre, 0.5 * sp.diameter + margin};
-      if (s.grain_volume == GrainVolume::Matched) ball.radius = volume_matched_radius(g, s.box, ball);
+      if (!exact && s.grain_volume == GrainVolume::Matched) ball.radius = volume_matched_radius(g, s.box, ball);
       bool inside = false;
       for_points_near(g, s.box, ball.centre, ball.radius, [&](long i, double r2) {
         if (r2 < ball.radius * ball.radius) g.point[i] = GridPoint::Solid, inside = true;

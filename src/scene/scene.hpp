@@ -56,13 +56,12 @@ struct Scene {
   double h_over_dx = 1.3;  // h / dx
   WallModel wall_model = WallModel::Dummy;
   ParticleMotion particles = ParticleMotion::Moving;
-  GrainVolume grain_volume = GrainVolume::Matched;
+  GrainVolume grain_volume = GrainVolume::Matched;  // lattice walls'; exact walls take inside
   // Exact: the fluid's profile fitted to vanish at the true surface and
   // continued into the solid (DummyWallState); in effect per exact_walls().
-  WallSurface wall_surface = WallSurface::Lattice;
-  // Exact walls under the steady solver; the marching and lattice walls
-  // take the wall's own velocity.
-  WallContinuity wall_continuity = WallContinuity::Continued;
+  WallSurface wall_surface = WallSurface::Exact;
+  // Continued: exact walls under the steady solver only.
+  WallContinuity wall_continuity = WallContinuity::Wall;
   ViscosityForm viscosity = ViscosityForm::Morris;
   double viscous_constant = 0.0;    // Cleary's xi or Morris' factor; 0 calibrates it on the lattice
   double eta2_over_h2 = 0.01;       // eta^2 / h^2

@@ -324,20 +324,22 @@ const std::vector<Key>& schema() {
              "without the convective term, for Re << 1; the accurate choice for permeability) or eulerian (fixed, "
              "with the convective terms: Navier-Stokes, for Re >~ 1)."),
       option("numerics.grain_volume", &Scene::grain_volume,
-             "matched (grain particles: the shells of lattice points closest to the centre whose volume best matches "
-             "the grain's) or inside (every lattice point inside the grain, the paper's)."),
+             "Lattice walls: matched (grain particles: the shells of lattice points closest to the centre whose volume "
+             "best matches the grain's) or inside (every lattice point inside the grain, the paper's). Exact walls "
+             "take inside."),
       option(
           "numerics.wall_surface", &Scene::wall_surface,
-          "Dummy walls, grains and slabs: lattice (the no-slip where the lattice's solid particles end, about half "
-          "a spacing beyond them) or exact (at the true surface: the fluid's velocity profile, fitted by a quadratic "
-          "that vanishes there, continued into the solid particles; lattice points within a quarter spacing outside "
-          "a surface are solid; needs grain_volume = inside; images keep lattice)."),
+          "Dummy walls, grains and slabs: exact (the no-slip at the true surface: the fluid's velocity profile, "
+          "fitted by a quadratic that vanishes there, continued into the solid particles; every lattice point inside "
+          "a grain and within a quarter spacing outside a surface is solid) or lattice (where the lattice's solid "
+          "particles end, about half a spacing beyond them). Paper walls and images take lattice (an image's "
+          "surface is the voxel face)."),
       option("numerics.wall_continuity", &Scene::wall_continuity,
-             "Exact walls, steady solver: the velocity of a solid particle in the fluid's continuity equation, "
-             "continued (the continued profile, the field the momentum equation sees: the accurate choice in "
-             "ordered arrays' narrow throats; it does not converge in random packings) or wall (the wall's own, "
-             "with the compression handed back: energy-conserving, the marching's and lattice walls' choice, "
-             "converges in packings; docs/walls.md)."),
+             "The velocity of a solid particle in the fluid's continuity equation: wall (the wall's own, with the "
+             "compression handed back: energy-conserving; the steady solver's answer is the marching's, and it "
+             "converges in random packings) or continued (exact walls, steady solver only: the continued profile, "
+             "the field the momentum equation sees; more accurate in ordered arrays' narrow throats, but it does not "
+             "converge in random packings; docs/walls.md)."),
       option("numerics.viscosity", &Scene::viscosity, "Viscous term: morris (Morris 1997) or cleary (paper eq 6)."),
       number("numerics.viscous_constant", "", &Scene::viscous_constant, B::Positive, "Cleary's xi (or Morris' factor).",
              "calibrated on the particle lattice"),
@@ -834,23 +836,25 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (vmax) s.c = 10.0 * r.positive(vmax, "fluid.max_velocity");
   if (s.initial == InitialField::TaylorGreen && s.dim != 2)
     r.error("fluid.initial", "taylor_green needs scene.dimension = 2");
-  if (s.wall_surface == WallSurface::Exact) {
-    if (s.wall_model != WallModel::Dummy)
+  // Exact walls (the default) where they apply: paper walls have no surface
+  // to choose, and an image's is the voxel face, where lattice walls put it.
+  if (s.wall_surface == WallSurface::Exact && s.wall_model != WallModel::Dummy) {
+    if (get("numerics", "wall_surface"))
       r.error("numerics.wall_surface", "exact needs numerics.wall_model = \"dummy\"");
+    s.wall_surface = WallSurface::Lattice;
+  }
+  if (s.wall_surface == WallSurface::Exact && !has_image) {
     if (s.grain_volume == GrainVolume::Matched && get("numerics", "grain_volume"))
-      r.error("numerics.wall_surface",
-              "exact puts the no-slip at the true surface: needs numerics.grain_volume = "
-              "\"inside\" (every lattice point inside a grain solid)");
+      r.error("numerics.grain_volume",
+              "matched needs numerics.wall_surface = \"lattice\": exact walls (the default) put the no-slip at the "
+              "true surface and take every lattice point inside a grain (inside)");
     s.grain_volume = GrainVolume::Inside;
   }
   if (s.wall_continuity == WallContinuity::Continued &&
-      (s.wall_surface != WallSurface::Exact || s.solver != SolverKind::Steady)) {
-    if (get("numerics", "wall_continuity"))
-      r.error("numerics.wall_continuity",
-              "continued needs numerics.wall_surface = \"exact\" and run.solver = \"steady\" (marching with it, "
-              "the cell's acoustic modes grow: docs/walls.md)");
-    s.wall_continuity = WallContinuity::Wall;
-  }
+      (s.wall_surface != WallSurface::Exact || has_image || s.solver != SolverKind::Steady))
+    r.error("numerics.wall_continuity",
+            "continued needs exact walls (numerics.wall_surface = \"exact\", grains or slabs) and run.solver = "
+            "\"steady\" (marching with it, the cell's acoustic modes grow: docs/walls.md)");
   if (s.solver == SolverKind::Steady && s.particles != ParticleMotion::Fixed)
     r.error("run.solver",
             "steady needs numerics.particles = \"fixed\" (the steady state of moving or Eulerian "

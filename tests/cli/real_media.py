@@ -129,7 +129,7 @@ def readers():
         "hdf5 [x, y, z]": image_scene("h5", 'file = "sc.h5"\nsolid_labels = [1]'),
     }
     L, d = n * 0.0001, diameter * 0.0001
-    inside = 'grain_volume = "inside"\n'
+    inside = 'wall_surface = "lattice"\ngrain_volume = "inside"\n'
     scenes["[[grain]]"] = cell_scene("grain.toml", (L, L, L), f"[[grain]]\ndiameter = {d}", 0.0001, numerics=inside)
     scenes["geometry.lattice sc"] = write("preset.toml", f"""[scene]
 dimension = 3
@@ -141,7 +141,8 @@ lattice_constant = {L}
 spacing = 0.0001
 [forcing]
 body_force = [0.0, 0.0, -9.8]
-{FIXED}grain_volume = "inside"
+{FIXED}wall_surface = "lattice"
+grain_volume = "inside"
 """)
     write("one.csv", f"x,y,z,diameter\n{L / 2},{L / 2},{L / 2},{d}\n")
     scenes["geometry.grains file"] = cell_scene("file.toml", (L, L, L), '[geometry]\ngrains = "one.csv"', 0.0001,
@@ -280,6 +281,9 @@ solver = "steady"
     check(np.ptp(diag) / diag.mean() < 1e-3, f"SC: k_xx = k_yy = k_zz to {np.ptp(diag) / diag.mean():.1e}")
     check(np.abs(off).max() < 1e-3 * diag.mean(), f"SC: off-diagonals {np.abs(off).max() / diag.mean():.1e} of the diagonal")
 
+    # The flow along x (k 7 times below Kozeny-Carman) converges slowly with
+    # the default Anderson depth 16: more than 5000 iterations with exact
+    # walls (1969 at depth 32; docs/steady-solver.md).
     rect = write("sym_rect.toml", f"""[scene]
 dimension = 2
 [cell]
@@ -290,7 +294,8 @@ diameter = 0.0006
 spacing = 0.00005
 [forcing]
 body_force = [0.0, -9.8]
-{FIXED}[run]
+{FIXED}anderson_depth = 32
+[run]
 solver = "steady"
 """)
     k = np.array(tensor(rect, "tensor_rect")["k_m2"])
@@ -428,8 +433,9 @@ def boundaries():
 def scale():
     # 10 000 grains in a 200^3 lattice, placed at random (few enough that
     # three seldom share a point): the given porosity (pairwise overlaps
-    # counted once) against the lattice's.
-    cell_scene("g10k.toml", (0.02, 0.02, 0.02), '[geometry]\ngrains = "g10k.csv"', 0.0001)
+    # counted once) against the lattice walls' volume-matched grains.
+    cell_scene("g10k.toml", (0.02, 0.02, 0.02), '[geometry]\ngrains = "g10k.csv"', 0.0001,
+               numerics='wall_surface = "lattice"\n')
     here = os.path.dirname(os.path.abspath(__file__))
     subprocess.run(["/usr/bin/python3", os.path.join(here, "..", "..", "tools", "random_pack.py"), "--grains", "10000",
                     "--side", "0.02", "--iterations", "0", "--diameter", "0.0004", "--csv",
@@ -456,33 +462,28 @@ KC_BAND = 2.5
 
 
 def packing():
-    # Random packings of 300 polydisperse spheres (cases/pack-3d-*.toml).
+    # Random packings of 300 polydisperse spheres (cases/pack-3d-*.toml), with
+    # the default exact walls: Kozeny-Carman with the true porosity, and k near
+    # it (1.16 and 1.31 measured at 8 per diameter; 1.17 and 1.11 at 6 and 10
+    # per diameter for 0.4, docs/walls.md). Lattice walls count the quarter
+    # spacing outside each grain as solid; with them k / k_KC falls from 2.64
+    # to 1.45 between 6 and 12 per diameter (docs/geometry.md).
     here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
-    for porosity in ("0.4", "0.6"):
-        out = os.path.join(WORK, "runs", "pack" + porosity)
-        p = run(["run", os.path.join(here, f"pack-3d-{porosity}.toml"), "-o", out, "--overwrite", "-q"])
+    for porosity, surface, band in (("0.4", "exact", (0.8, 1.5)), ("0.6", "exact", (0.8, 1.6)),
+                                    ("0.4", "lattice", (0.5, KC_BAND))):
+        out = os.path.join(WORK, "runs", f"pack{porosity}-{surface}")
+        run(["run", os.path.join(here, f"pack-3d-{porosity}.toml"), "-o", out, "--overwrite", "-q", "--set",
+             f"numerics.wall_surface={surface}"])
         r = json.load(open(os.path.join(out, "result.json")))
         k, kc = r["permeability"]["k_m2"], r["permeability"]["kozeny_carman_m2"]
-        print(f"porosity {porosity}: k = {k:.4e} m^2, Kozeny-Carman {kc:.4e} m^2, k / k_KC = {k / kc:.3f}, "
+        g = r["geometry"]
+        porosity_kc = g["porosity_given"] if surface == "exact" else g["porosity"]
+        print(f"porosity {porosity}, {surface} walls: k = {k:.4e} m^2, Kozeny-Carman {kc:.4e} m^2 (porosity "
+              f"{porosity_kc:.4f}; {g['porosity']:.4f} on the lattice), k / k_KC = {k / kc:.3f}, "
               f"{r['wall_time_s']:.1f} s")
-        check(0.5 < k / kc < KC_BAND, f"porosity {porosity}: k / k_KC = {k / kc:.2f} within (0.5, {KC_BAND})")
-    # Exact walls with the wall's own velocity in the continuity equation
-    # converge there and lie near Kozeny-Carman with the true porosity (1.16
-    # measured; 1.17 and 1.11 at 6 and 10 per diameter, docs/walls.md); with
-    # the continued profile the steady solve does not converge (exit 5).
-    out = os.path.join(WORK, "runs", "pack0.4-exact")
-    run(["run", os.path.join(here, "pack-3d-0.4.toml"), "-o", out, "--overwrite", "-q", "--set",
-         "numerics.wall_surface=exact", "--set", "numerics.grain_volume=inside", "--set",
-         "numerics.wall_continuity=wall"])
-    r = json.load(open(os.path.join(out, "result.json")))
-    k, kc = r["permeability"]["k_m2"], r["permeability"]["kozeny_carman_m2"]
-    g = r["geometry"]
-    kc_true = g["porosity_given"] ** 3 / (5 * g["specific_surface_per_m"] ** 2)
-    print(f"porosity 0.4, exact walls: k = {k:.4e} m^2, Kozeny-Carman {kc:.4e} m^2 (porosity "
-          f"{g['porosity_given']:.4f}; {g['porosity']:.4f} on the lattice), k / k_KC = {k / kc:.3f}, "
-          f"{r['wall_time_s']:.1f} s")
-    check(abs(kc / kc_true - 1) < 1e-9, "exact walls: Kozeny-Carman with the true porosity")
-    check(0.8 < k / kc < 1.5, f"porosity 0.4, exact walls: k / k_KC = {k / kc:.2f} within (0.8, 1.5)")
+        check(abs(kc / (porosity_kc ** 3 / (5 * g["specific_surface_per_m"] ** 2)) - 1) < 1e-9,
+              f"porosity {porosity}, {surface} walls: Kozeny-Carman with the {'true' if surface == 'exact' else 'lattice'} porosity")
+        check(band[0] < k / kc < band[1], f"porosity {porosity}, {surface} walls: k / k_KC = {k / kc:.2f} within {band}")
 
 
 {"readers": readers, "malformed": malformed, "supercell": supercell, "symmetry": symmetry, "exact": exact,

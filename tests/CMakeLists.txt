@@ -248,10 +248,12 @@ set_tests_properties(${PORESPH_BACKEND}.cli.steady_not_converged_result PROPERTI
 # Too low a sound speed (PySPH's lattice_cylinders at c = 4e-4 m/s, below its
 # 5e-4): the steady state passes the density bound and the diagnosis names
 # the sound speed Morris et al.'s criteria ask for; fluid.sound_speed = "auto"
-# picks one. The steady state's deviation at 4e-4 m/s is 0.10 with the
-# default exact walls (0.062 with lattice walls), well past the bound.
+# picks one. The steady state's deviation at 4e-4 m/s, 0.10 (OpenMP) and
+# 0.12 (Serial) with the default exact walls, 0.062 with lattice walls, is
+# well past the bound; the density converges slower than the momentum, so
+# the backends stop at slightly different iterates and hints.
 add_test(NAME ${PORESPH_BACKEND}.cli.sound_speed_hint
-         COMMAND ${CLI_DIR}/expect.sh 3 "steady state with density deviation 0\\.(0[6-9]|1)[0-9]* beyond the bound.*the sound speed c = 0.0004 m/s is too low.*fluid.sound_speed = 0.0012[0-9] m/s keeps delta near 0.01"
+         COMMAND ${CLI_DIR}/expect.sh 3 "steady state with density deviation 0\\.(0[6-9]|1)[0-9]* beyond the bound.*the sound speed c = 0.0004 m/s is too low.*fluid.sound_speed = 0.001[0-9]+ m/s keeps delta near 0.01"
                  ${PORESPH_EXE} run ${PROJECT_SOURCE_DIR}/cases/lattice-cylinders-pysph.toml --set numerics.particles=fixed
                  --set run.solver=steady --set fluid.sound_speed=0.0004 -o ${RUNS}/sound_speed_hint --overwrite --quiet)
 add_test(NAME ${PORESPH_BACKEND}.cli.sound_speed_auto

@@ -838,12 +838,12 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     r.error("fluid.initial", "taylor_green needs scene.dimension = 2");
   // Exact walls (the default) where they apply: paper walls have no surface
   // to choose, and an image's is the voxel face, where lattice walls put it.
-  if (s.wall_surface == WallSurface::Exact && s.wall_model != WallModel::Dummy) {
-    if (get("numerics", "wall_surface"))
+  if (s.wall_surface == WallSurface::Exact && (s.wall_model != WallModel::Dummy || has_image)) {
+    if (s.wall_model != WallModel::Dummy && get("numerics", "wall_surface"))
       r.error("numerics.wall_surface", "exact needs numerics.wall_model = \"dummy\"");
     s.wall_surface = WallSurface::Lattice;
   }
-  if (s.wall_surface == WallSurface::Exact && !has_image) {
+  if (s.wall_surface == WallSurface::Exact) {
     if (s.grain_volume == GrainVolume::Matched && get("numerics", "grain_volume"))
       r.error("numerics.grain_volume",
               "matched needs numerics.wall_surface = \"lattice\": exact walls (the default) put the no-slip at the "
@@ -851,7 +851,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.grain_volume = GrainVolume::Inside;
   }
   if (s.wall_continuity == WallContinuity::Continued &&
-      (s.wall_surface != WallSurface::Exact || has_image || s.solver != SolverKind::Steady))
+      (s.wall_surface != WallSurface::Exact || s.solver != SolverKind::Steady))
     r.error("numerics.wall_continuity",
             "continued needs exact walls (numerics.wall_surface = \"exact\", grains or slabs) and run.solver = "
             "\"steady\" (marching with it, the cell's acoustic modes grow: docs/walls.md)");

@@ -345,9 +345,13 @@ def exact():
         out = os.path.join(WORK, "runs", f"channel{h}")
         run(["run", scene, "-o", out, "--overwrite", "-q", "--set", "run.solver=steady", "--set",
              "run.steady_tolerance=1e-4"])
-        k = json.load(open(os.path.join(out, "result.json")))["permeability"]["k_m2"]
+        r = json.load(open(os.path.join(out, "result.json")))
+        k = r["permeability"]["k_m2"]
         exact_k = (h * dx) ** 3 / (12 * H * dx)
         errors[h] = k / exact_k - 1
+        if h == 8:  # an image's surface is the voxel face, where lattice walls put it
+            surface = r["scene"]["numerics"]["wall_surface"]
+            check(surface == "lattice", f"image: walls at the voxel faces (result.json: {surface})")
         print(f"channel of {h} rows: k = {k:.6e} m^2, exact h^3 / (12 H) = {exact_k:.6e} m^2, error {errors[h]:+.3%}")
     for a, b in ((8, 16), (16, 32)):
         order = np.log2(abs(errors[a] / errors[b]))

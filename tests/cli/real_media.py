@@ -283,7 +283,7 @@ solver = "steady"
 
     # The flow along x (k 7 times below Kozeny-Carman) converges slowly with
     # the default Anderson depth 16: more than 5000 iterations with exact
-    # walls (1969 at depth 32; docs/steady-solver.md).
+    # walls (1969 at depth 32; docs/walls.md, "Exact walls as the default").
     rect = write("sym_rect.toml", f"""[scene]
 dimension = 2
 [cell]
@@ -469,9 +469,9 @@ def packing():
     # Random packings of 300 polydisperse spheres (cases/pack-3d-*.toml), with
     # the default exact walls: Kozeny-Carman with the true porosity, and k near
     # it (1.16 and 1.31 measured at 8 per diameter; 1.17 and 1.11 at 6 and 10
-    # per diameter for 0.4, docs/walls.md). Lattice walls count the quarter
-    # spacing outside each grain as solid; with them k / k_KC falls from 2.64
-    # to 1.45 between 6 and 12 per diameter (docs/geometry.md).
+    # per diameter for 0.4, docs/walls.md; their lattice counts the quarter
+    # spacing outside each grain as solid). With lattice walls k / k_KC falls
+    # from 2.64 to 1.45 between 6 and 12 per diameter (docs/geometry.md).
     here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
     for porosity, surface, band in (("0.4", "exact", (0.8, 1.5)), ("0.6", "exact", (0.8, 1.6)),
                                     ("0.4", "lattice", (0.5, KC_BAND))):

@@ -1,12 +1,14 @@
 #pragma once
 // The superficial velocity U_s = (1/V) int_fluid u dV over the true fluid
 // region of exact walls (numerics.wall_surface = "exact", particles on the
-// lattice), instead of the particles' midpoint sum (1/V) sum_i V_i u_i:
+// lattice), instead of the particles' midpoint sum (1/V) sum_i V_i u_i, and
+// (1/V) int_fluid |u| dV by the same rule:
 //  - a lattice cell the true surface cuts contributes the integral over its
 //    fluid part of the profile that vanishes at the wall and is linear in
 //    the distance d to it, u = v_wall + (u_r - v_wall) d / d_r, from the
 //    cell's own fluid particle (d_r >= a quarter spacing) or, for a solid
-//    point, the nearest fluid point of its 3^D stencil; the part is sampled
+//    point, the fluid points of its 3^D stencil nearest the surface; the
+//    part is sampled
 //    at 8^D sub-points with the owner shape's signed distance;
 //  - a whole fluid cell contributes dx^D (u_i + dx^2 / 24 lap u_i), the
 //    midpoint rule with its Euler-Maclaurin term (the 2D + 1 point finite
@@ -35,8 +37,13 @@ struct LatticeVelocities {
   std::vector<std::uint8_t> fluid;
 };
 
+struct TrueRegionFlow {
+  std::array<double, 3> superficial{0, 0, 0};  // U_s = (1/V) int u dV [m/s]
+  double speed = 0.0;                          // (1/V) int |u| dV [m/s]
+};
+
 template <int D>
-std::array<double, 3> surface_superficial_velocity(const Scene& scene, const LatticeVelocities& L) {
+TrueRegionFlow true_region_flow(const Scene& scene, const LatticeVelocities& L) {
   std::vector<Shape<D>> shapes;
   for (const auto& s : scene.solids) shapes.push_back(make_shape<D>(s));
   PeriodicBox<D> box;
@@ -68,7 +75,11 @@ std::array<double, 3> surface_superficial_velocity(const Scene& scene, const Lat
   int subs = 1;
   for (int d = 0; d < D; ++d) subs *= sub;
   const double half_diagonal = 0.5 * dx * std::sqrt(double(D));
-  std::array<double, 3> total{0, 0, 0};
+  auto speed = [&](long k) {
+    return std::sqrt(L.v[3 * k] * L.v[3 * k] + L.v[3 * k + 1] * L.v[3 * k + 1] + L.v[3 * k + 2] * L.v[3 * k + 2]);
+  };
+  TrueRegionFlow total;
+  std::vector<double> fluid_d;  // a cut cell's fluid sub-points' distances to the surface
   for (long k = 0; k < points; ++k) {
     const std::array<int, 3> c = coords(k);
     const Vec<D> x = position(c);
@@ -83,56 +94,83 @@ std::array<double, 3> surface_superficial_velocity(const Scene& scene, const Lat
       const double sd = shapes[owner].signed_distance(x, box);
       if (shape < 0 || std::abs(sd) < std::abs(s)) shape = owner, s = sd;
     }
-    // The cell's fluid sub-points: their count and summed distance to the surface.
+    // The cell's fluid sub-points: their count and distances to the surface.
     int fluid_subs = subs;
-    double sum_d = 0.0;
+    fluid_d.clear();
     if (shape >= 0 && std::abs(s) < half_diagonal) {
       fluid_subs = 0;
       for (int q = 0; q < subs; ++q) {
         Vec<D> y = x;
         for (int d = 0, code = q; d < D; ++d, code /= sub) y[d] += ((code % sub) + 0.5) / sub * dx - 0.5 * dx;
         const double dy = shapes[shape].signed_distance(y, box);
-        if (dy > 0) sum_d += dy, ++fluid_subs;
+        if (dy > 0) fluid_d.push_back(dy), ++fluid_subs;
       }
     } else if (shape >= 0 && s <= -half_diagonal) {
       fluid_subs = 0;
     }
     if (L.fluid[k] && fluid_subs == subs) {
-      // A whole fluid cell: midpoint and Euler-Maclaurin terms.
-      for (int a = 0; a < D; ++a) {
-        double lap = 0.0;
-        for (int d = 0; d < D; ++d) {
-          std::array<int, 3> lo = c, hi = c;
-          --lo[d], ++hi[d];
-          lap += L.v[3 * index(lo) + a] + L.v[3 * index(hi) + a] - 2 * L.v[3 * k + a];
+      // A whole fluid cell: midpoint and Euler-Maclaurin terms (of u and of |u|).
+      double lap_speed = 0.0;
+      for (int d = 0; d < D; ++d) {
+        std::array<int, 3> lo = c, hi = c;
+        --lo[d], ++hi[d];
+        const long l = index(lo), h = index(hi);
+        for (int a = 0; a < D; ++a) {
+          const double lap = L.v[3 * l + a] + L.v[3 * h + a] - 2 * L.v[3 * k + a];
+          total.superficial[a] += cell * lap / 24.0;
         }
-        total[a] += cell * (L.v[3 * k + a] + lap / 24.0);
+        lap_speed += speed(l) + speed(h) - 2 * speed(k);
       }
+      for (int a = 0; a < D; ++a) total.superficial[a] += cell * L.v[3 * k + a];
+      total.speed += cell * (speed(k) + lap_speed / 24.0);
       continue;
     }
     if (fluid_subs == 0 || shape < 0) continue;  // a solid cell the surface does not reach
-    // A cut cell: the reference point of its linear profile.
-    long ref = L.fluid[k] ? k : -1;
-    double d_ref = L.fluid[k] ? s : 0.0;
-    for (int o = 0; ref < 0 && o < stencil; ++o) {
+    // A cut cell: the reference point of its linear profile, the cell's own
+    // fluid particle or the stencil's fluid points nearest the surface (their
+    // mean where several are equally near, so that the rule keeps the
+    // lattice's symmetries).
+    std::array<double, 3> u_ref{0, 0, 0};
+    double d_ref = 0.0;
+    int refs = 0;
+    if (L.fluid[k]) {
+      for (int a = 0; a < D; ++a) u_ref[a] = L.v[3 * k + a];
+      d_ref = s, refs = 1;
+    }
+    for (int o = 0; !L.fluid[k] && o < stencil; ++o) {
       std::array<int, 3> cj = c;
       for (int d = 0, code = o; d < D; ++d, code /= 3) cj[d] += code % 3 - 1;
       const long j = index(cj);
       if (!L.fluid[j]) continue;
       const double dj = shapes[shape].signed_distance(position(cj), box);
-      if (dj > 0 && (ref < 0 || dj < d_ref)) ref = j, d_ref = dj;
+      if (dj <= 0 || (refs > 0 && dj > d_ref + 1e-9 * dx)) continue;
+      if (refs == 0 || dj < d_ref - 1e-9 * dx) u_ref = {0, 0, 0}, refs = 0, d_ref = dj;
+      for (int a = 0; a < D; ++a) u_ref[a] += L.v[3 * j + a];
+      ++refs;
     }
-    if (ref < 0) continue;  // no fluid beside it: a cell sealed off
+    if (refs == 0) continue;  // no fluid beside it: a cell sealed off
+    for (int a = 0; a < D; ++a) u_ref[a] /= refs;
     const SolidSpec& solid = scene.solids[shape];
+    double sum_d = 0.0;
+    for (double d : fluid_d) sum_d += d;
     const double weight = cell / subs * sum_d / d_ref;
     for (int a = 0; a < D; ++a) {
       const double wall = solid.velocity[a];
-      total[a] += wall * cell * fluid_subs / subs + weight * (L.v[3 * ref + a] - wall);
+      total.superficial[a] += wall * cell * fluid_subs / subs + weight * (u_ref[a] - wall);
+    }
+    for (double d : fluid_d) {
+      double u2 = 0.0;
+      for (int a = 0; a < D; ++a) {
+        const double wall = solid.velocity[a];
+        u2 += std::pow(wall + (u_ref[a] - wall) * d / d_ref, 2);
+      }
+      total.speed += cell / subs * std::sqrt(u2);
     }
   }
   double volume = 1.0;
   for (int d = 0; d < D; ++d) volume *= box.length[d];
-  for (int a = 0; a < D; ++a) total[a] /= volume;
+  for (int a = 0; a < D; ++a) total.superficial[a] /= volume;
+  total.speed /= volume;
   return total;
 }
 

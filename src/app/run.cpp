@@ -324,16 +324,24 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
   };
   FlowAlongForce flow;
   flow.max_speed = r.extremes.max_speed;
+  std::array<double, 3> superficial = o.stats.superficial;
   if (g > 0) {
     flow.final_superficial = along(o.stats.superficial);
     flow.superficial = r.steady ? flow.final_superficial : o.superficial;
     flow.interstitial = along(o.stats.mean);
     flow.mean_speed = o.stats.mean_speed;
-    // Exact walls on the lattice: U_s over the true fluid region. A
-    // marching's steady estimate is scaled by its final state's ratio.
+    // Exact walls on the lattice: U_s, the mean velocity and the mean speed
+    // over the true fluid region, not the fluid particles (which leave out
+    // the solid margin at the surface). A marching's steady estimate is
+    // scaled by its final state's ratio.
     if (exact_walls(s) && s.particles != ParticleMotion::Moving && flow.final_superficial != 0.0) {
-      const double surface = along(surface_superficial_velocity<D>(s, lattice_velocities(solver)));
-      flow.superficial *= surface / flow.final_superficial;
+      const TrueRegionFlow t = true_region_flow<D>(s, lattice_velocities(solver));
+      const double porosity = medium_porosity(geo, s);
+      superficial = t.superficial;
+      flow.superficial *= along(t.superficial) / flow.final_superficial;
+      flow.final_superficial = along(t.superficial);
+      flow.interstitial = flow.final_superficial / porosity;
+      flow.mean_speed = t.speed / porosity;
       r.quadrature =
           "the true fluid region: cut cells at the surface, midpoint with its Euler-Maclaurin term elsewhere";
     }
@@ -348,7 +356,7 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
     result.reference = darcy.comparison.reference.k;
     result.reference_discrete = darcy.comparison.reference_discrete;
     result.reference_source = darcy.comparison.reference.source;
-    for (int d = 0; d < D; ++d) result.superficial_vector[d] = o.stats.superficial[d];
+    for (int d = 0; d < D; ++d) result.superficial_vector[d] = superficial[d];
     result.tortuosity = darcy.tortuosity;
   }
   result.reynolds = darcy.regime.reynolds;

@@ -280,6 +280,11 @@ solver = "steady"
     print("SC tensor [m^2]:\n", k)
     check(np.ptp(diag) / diag.mean() < 1e-3, f"SC: k_xx = k_yy = k_zz to {np.ptp(diag) / diag.mean():.1e}")
     check(np.abs(off).max() < 1e-3 * diag.mean(), f"SC: off-diagonals {np.abs(off).max() / diag.mean():.1e} of the diagonal")
+    # The tensor's U_s is each axis run's (with exact walls the true fluid
+    # region's, not the particles' sum).
+    for j, axis in enumerate("xyz"):
+        kj = json.load(open(os.path.join(WORK, "runs", "tensor_sc", f"F_{axis}", "result.json")))["permeability"]["k_m2"]
+        check(abs(k[j, j] / kj - 1) < 1e-12, f"SC: k_{axis}{axis} = {k[j, j]:.6e} m^2 is F_{axis}'s k = {kj:.6e} m^2")
 
     # The flow along x (k 7 times below Kozeny-Carman) converges slowly with
     # the default Anderson depth 16: more than 5000 iterations with exact
@@ -488,6 +493,9 @@ def packing():
         check(abs(kc / (porosity_kc ** 3 / (5 * g["specific_surface_per_m"] ** 2)) - 1) < 1e-9,
               f"porosity {porosity}, {surface} walls: Kozeny-Carman with the {'true' if surface == 'exact' else 'lattice'} porosity")
         check(band[0] < k / kc < band[1], f"porosity {porosity}, {surface} walls: k / k_KC = {k / kc:.2f} within {band}")
+        if surface == "exact":  # the true fluid region's mean velocity: U_i = U_s / porosity
+            ki = r["permeability"]["k_interstitial_m2"]
+            check(abs(ki * porosity_kc / k - 1) < 1e-9, f"porosity {porosity}: k_interstitial {ki:.4e} m^2 is k / porosity")
 
 
 {"readers": readers, "malformed": malformed, "supercell": supercell, "symmetry": symmetry, "exact": exact,

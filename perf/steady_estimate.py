@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""The steady solver's estimated error of U_s against its actual error at the
+stop: each case is solved with its own tolerances, then again to
+run.steady_tolerance = 1e-6 and run.residual_tolerance = 1e-6 for the
+reference U_s (the last iterate of that run, converged or not).
+
+usage: steady_estimate.py PORESPH [--work DIR] [--cases NAME,...]
+
+Prints per case the iterations, U_s, the estimate and the actual error at
+the stop (both relative to |U_s|), and their ratio: above 1 the estimate
+is conservative. The run stops when the estimate is below half of
+run.steady_tolerance (0.1 % without one).
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CASES = os.path.join(HERE, "..", "cases")
+PACK_L = 0.00649928075  # cases/pack-3d-0.4.toml's cell side [m]
+
+# name: (scene file, overrides)
+ALL = {
+    "cylinder-2d-16": ("cylinder-2d-0.064.toml", ["resolution.per_diameter=16"]),
+    "cylinder-2d-32": ("cylinder-2d-0.064.toml", []),
+    "array-2d-0.7-64": ("cylinder-2d-0.064.toml", ["cell.solid_fraction=0.7", "resolution.per_diameter=64"]),
+    "rectangle-2d-x": ("rectangle-2d.toml", ["forcing.body_force=[9.8, 0.0]"]),
+    "rectangle-2d-y": ("rectangle-2d.toml", []),
+    "sc-0.393-10": ("sphere-3d-c0.393.toml", ["resolution.per_diameter=10"]),
+    "sc-0.393-20": ("sphere-3d-c0.393.toml", ["resolution.per_diameter=20"]),
+    "sc-touching-16": ("sphere-3d-c0.5236.toml", ["resolution.per_diameter=16"]),
+    "bcc-0.3": ("bcc-3d-0.3.toml", []),
+    "pack-0.4-6": ("pack-3d-0.4.toml", [f"resolution.spacing={PACK_L / 39!r}"]),
+}
+
+ap = argparse.ArgumentParser()
+ap.add_argument("poresph")
+ap.add_argument("--work", default=None)
+ap.add_argument("--cases", default=",".join(ALL))
+a = ap.parse_args()
+work = a.work or tempfile.mkdtemp(prefix="estimate_")
+
+
+def solve(name, scene, sets, extra):
+    out = os.path.join(work, name)
+    cmd = [a.poresph, "run", os.path.join(CASES, scene), "-o", out, "--overwrite", "-q", "--set", "run.solver=steady"]
+    for s in sets + extra:
+        cmd += ["--set", s]
+    rc = subprocess.run(cmd, capture_output=True, text=True).returncode
+    with open(os.path.join(out, "timeseries.csv")) as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    head, last = rows[0], rows[-1]
+    return rc, int(last[head.index("iteration")]), float(last[head.index("superficial_velocity_m_per_s")]), float(
+        last[head.index("error_estimate_m_per_s")])
+
+
+print(f"{'case':>16} {'iters':>6} {'U_s [m/s]':>12} {'estimate':>9} {'actual':>9} {'ratio':>7} {'ref iters':>9}")
+for name in a.cases.split(","):
+    scene, sets = ALL[name]
+    rc, iters, u, est = solve(name, scene, sets, [])
+    rrc, riters, ref, _ = solve(name + "-ref", scene, sets, ["run.steady_tolerance=1e-6", "run.residual_tolerance=1e-6",
+                                                            "run.max_iterations=30000"])
+    if rc != 0:
+        print(f"{name:>16} {iters:6d}  not converged (exit {rc}); reference U_s {ref:.7g} m/s")
+        continue
+    actual = abs(u - ref) / abs(ref)
+    ratio = est / abs(u) / actual if actual > 0 else float("inf")
+    print(f"{name:>16} {iters:6d} {u:12.7g} {est / abs(u):9.2e} {actual:9.2e} {ratio:7.2f} {riters:9d}"
+          + ("" if rrc == 0 else " (reference not converged)"))

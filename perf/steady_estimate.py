@@ -27,6 +27,8 @@ ALL = {
     "cylinder-2d-16": ("cylinder-2d-0.064.toml", ["resolution.per_diameter=16"]),
     "cylinder-2d-32": ("cylinder-2d-0.064.toml", []),
     "array-2d-0.7-64": ("cylinder-2d-0.064.toml", ["cell.solid_fraction=0.7", "resolution.per_diameter=64"]),
+    "array-2d-0.6-192": ("cylinder-2d-0.064.toml", ["cell.solid_fraction=0.6", "resolution.per_diameter=192",
+                                                    "numerics.wall_continuity=continued"]),
     "rectangle-2d-x": ("rectangle-2d.toml", ["forcing.body_force=[9.8, 0.0]"]),
     "rectangle-2d-y": ("rectangle-2d.toml", []),
     "sc-0.393-10": ("sphere-3d-c0.393.toml", ["resolution.per_diameter=10"]),

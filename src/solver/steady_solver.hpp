@@ -290,12 +290,11 @@ class SteadySolver {
 
   // The residual and U_s of field f's current iterate, and the estimated
   // error of U_s over a window of W = 2 m iterations: the change of U_s
-  // across it continued geometrically, |U_k - U_{k-W}| rho / (1 - rho), at
-  // the residual's rate rho = r_k / r_{k-W} or at U_s's own rate over the
-  // two windows before, whichever is smaller, and at least the largest swing
-  // of U_s within the window; reported as the largest such value over the
-  // last W iterations, since one window's rate can be far off
-  // (docs/steady-solver.md, perf/steady_estimate.py).
+  // across it, continued geometrically at the residual's rate across it,
+  // rho = r_k / r_{k-W}, so |U_k - U_{k-W}| rho / (1 - rho), and at least the
+  // largest swing of U_s within it (Krylov iterates are not monotone);
+  // reported as the largest such value over the last W iterations, since
+  // one window's rate can be far off.
   void measure(Field& f, SteadyIteration& it) {
     it = SteadyIteration{};
     it.iteration = f.k;
@@ -309,25 +308,16 @@ class SteadySolver {
     it.finite = std::isfinite(it.relative_residual);
     const FlowStats flow = measure_flow<D>(s_.space(), s_.particles(), f.u, s_.model().mass, s_.box().volume());
     for (int d = 0; d < D; ++d) it.superficial += flow.superficial[d] * f.along[d];
-    const std::size_t window = 2 * static_cast<std::size_t>(m_), n = f.history.size();
+    const std::size_t window = 2 * static_cast<std::size_t>(m_);
     double estimate = inf();
-    if (n >= window) {
-      const double change = std::abs(it.superficial - f.history[n - window].superficial);
-      // The change continued at the residual's rate, or at U_s's own rate over
-      // the two windows before (Aitken), whichever is smaller, since the
-      // residual can stall in modes that hardly move U_s.
-      auto continued = [&](double rate) { return rate < 1.0 ? change * rate / (1.0 - rate) : inf(); };
-      estimate = continued(it.relative_residual / f.history[n - window].residual);
-      if (n >= 3 * window) {
-        const double before = std::abs(f.history[n - window].superficial - f.history[n - 2 * window].superficial);
-        const double earlier = std::abs(f.history[n - 2 * window].superficial - f.history[n - 3 * window].superficial);
-        if (before > 0.0 && earlier > 0.0)
-          estimate = std::min(estimate, continued(std::max(change / before, before / earlier)));
+    if (f.history.size() >= window) {
+      const Sample& then = f.history[f.history.size() - window];
+      const double rho = it.relative_residual / then.residual;
+      if (rho < 1.0) {
+        estimate = std::abs(it.superficial - then.superficial) * rho / (1.0 - rho);
+        for (std::size_t j = f.history.size() - window; j < f.history.size(); ++j)
+          estimate = std::max(estimate, std::abs(f.history[j].superficial - it.superficial));
       }
-      // At least the largest swing within the window (Krylov iterates are
-      // not monotone).
-      for (std::size_t j = n - window; j < n; ++j)
-        estimate = std::max(estimate, std::abs(f.history[j].superficial - it.superficial));
     }
     f.history.push_back({it.superficial, it.relative_residual, estimate});
     it.error_estimate = 0.0;

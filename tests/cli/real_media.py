@@ -286,6 +286,9 @@ solver = "steady"
         kj = json.load(open(os.path.join(WORK, "runs", "tensor_sc", f"F_{axis}", "result.json")))["permeability"]["k_m2"]
         check(abs(k[j, j] / kj - 1) < 1e-12, f"SC: k_{axis}{axis} = {k[j, j]:.6e} m^2 is F_{axis}'s k = {kj:.6e} m^2")
 
+    # The flow along x (k 7 times below Kozeny-Carman) converges slowly with
+    # the default Anderson depth 16: more than 5000 iterations with exact
+    # walls (1969 at depth 32; docs/walls.md, "Exact walls as the default").
     rect = write("sym_rect.toml", f"""[scene]
 dimension = 2
 [cell]
@@ -296,7 +299,8 @@ diameter = 0.0006
 spacing = 0.00005
 [forcing]
 body_force = [0.0, -9.8]
-{FIXED}[run]
+{FIXED}anderson_depth = 32
+[run]
 solver = "steady"
 """)
     k = np.array(tensor(rect, "tensor_rect")["k_m2"])

@@ -10,9 +10,7 @@ namespace poresph {
 DarcyAnalysis analyse_darcy(const Scene& s, const GeometryReport& geo, long fluid_particles, const FlowAlongForce& flow,
                             bool completed) {
   DarcyAnalysis a;
-  double g = 0.0;
-  for (int d = 0; d < s.dim; ++d) g += s.body_force[d] * s.body_force[d];
-  g = std::sqrt(g);
+  const double g = body_force_magnitude(s);
   if (completed) a.comparison = compare_permeability(s, fluid_particles, geo.solid);
   a.measured = completed && g > 0;
   if (a.measured) {

@@ -133,9 +133,7 @@ Reference exact_reference(const Scene& s) {
 PermeabilityComparison compare_permeability(const Scene& s, long nfluid, long nsolid) {
   const int D = s.dim;
   PermeabilityComparison k;
-  double g2 = 0;
-  for (int d = 0; d < D; ++d) g2 += s.body_force[d] * s.body_force[d];
-  if (g2 == 0) return k;
+  if (body_force_magnitude(s) == 0) return k;
   double volume = 1;
   for (int d = 0; d < D; ++d) volume *= s.box[d];
   double diameter = 0;

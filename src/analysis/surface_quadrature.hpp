@@ -71,6 +71,10 @@ TrueRegionFlow true_region_flow(const Scene& scene, const LatticeVelocities& L) 
   };
   int stencil = 1;
   for (int d = 0; d < D; ++d) stencil *= 3;
+  auto stencil_point = [&](std::array<int, 3> c, int o) {  // the o-th point of c's 3^D stencil
+    for (int d = 0; d < D; ++d, o /= 3) c[d] += o % 3 - 1;
+    return c;
+  };
   constexpr int sub = 8;  // sub-points per axis of a cut cell
   int subs = 1;
   for (int d = 0; d < D; ++d) subs *= sub;
@@ -87,9 +91,7 @@ TrueRegionFlow true_region_flow(const Scene& scene, const LatticeVelocities& L) 
     int shape = -1;
     double s = 0.0;
     for (int o = 0; o < stencil; ++o) {
-      std::array<int, 3> cj = c;
-      for (int d = 0, code = o; d < D; ++d, code /= 3) cj[d] += code % 3 - 1;
-      const int owner = L.owner[index(cj)];
+      const int owner = L.owner[index(stencil_point(c, o))];
       if (owner < 0) continue;
       const double sd = shapes[owner].signed_distance(x, box);
       if (shape < 0 || std::abs(sd) < std::abs(s)) shape = owner, s = sd;
@@ -138,8 +140,7 @@ TrueRegionFlow true_region_flow(const Scene& scene, const LatticeVelocities& L) 
       d_ref = s, refs = 1;
     }
     for (int o = 0; !L.fluid[k] && o < stencil; ++o) {
-      std::array<int, 3> cj = c;
-      for (int d = 0, code = o; d < D; ++d, code /= 3) cj[d] += code % 3 - 1;
+      const std::array<int, 3> cj = stencil_point(c, o);
       const long j = index(cj);
       if (!L.fluid[j]) continue;
       const double dj = shapes[shape].signed_distance(position(cj), box);

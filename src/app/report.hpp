@@ -10,7 +10,7 @@
 #include "app/run.hpp"
 #include "core/reductions.hpp"
 #include "geometry/pore_grid.hpp"
-#include "solver/steady_solver.hpp"
+#include "solver/steady_iteration.hpp"
 
 namespace poresph {
 

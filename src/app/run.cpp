@@ -314,9 +314,7 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
   result.kinetic_energy = o.stats.kinetic_energy;
   r.throughput = double(result.particles) * result.steps / result.wall_time;
 
-  double g = 0.0;
-  for (int d = 0; d < D; ++d) g += s.body_force[d] * s.body_force[d];
-  g = std::sqrt(g);
+  const double g = body_force_magnitude(s);
   auto along = [&](const std::array<double, 3>& v) {
     double u = 0.0;
     for (int d = 0; d < D; ++d) u += v[d] * s.body_force[d] / g;
@@ -392,12 +390,9 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   // The forcing axis (largest body-force component) and the paper's two
   // planes: through the first grain's centre and one spacing below it.
   int axis = 0;
-  double g = 0.0;
-  for (int d = 0; d < D; ++d) {
-    g += s.body_force[d] * s.body_force[d];
+  const double g = body_force_magnitude(s);
+  for (int d = 0; d < D; ++d)
     if (std::abs(s.body_force[d]) > std::abs(s.body_force[axis])) axis = d;
-  }
-  g = std::sqrt(g);
   const SolidSpec* grain = nullptr;
   for (const auto& sp : s.solids)
     if (sp.kind == SolidSpec::Sphere && !grain) grain = &sp;
@@ -427,8 +422,7 @@ RunResult run_march(const Scene& s, const RunOptions& opt, const Geometry& geome
   // starts at the slowest viscous decay time of the cell, 1 / (nu k_min^2)
   // with k_min = 2 pi / the longest side, and grows to the fitted time
   // constant of the transient; the samples come at least five per window.
-  double longest = 0.0;
-  for (int d = 0; d < D; ++d) longest = std::max(longest, s.box[d]);
+  const double longest = longest_side(s);
   const double viscous_time = longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu);
   SteadyState steady(s.steady_tolerance, s.steady_window > 0 ? s.steady_window : viscous_time, s.steady_window <= 0);
   const double sample_dt = s.sample_interval > 0 ? s.sample_interval : std::min(s.end_time / 200, steady.window() / 5);
@@ -836,9 +830,7 @@ std::vector<RunResult> run_dim(const Scene& s, const std::vector<Forcing>& f) {
 template <int D, class Kernel>
 void plan(const Scene& s, const Geometry& geometry) {
   const GeometryReport& geo = geometry.report;
-  double g = 0.0;
-  for (int d = 0; d < D; ++d) g += s.body_force[d] * s.body_force[d];
-  g = std::sqrt(g);
+  const double g = body_force_magnitude(s);
   const Reference ref = exact_reference(s);
   const double porosity = medium_porosity(geo, s);
   const double k_kc = kozeny_carman(porosity, geo.specific_surface);
@@ -900,8 +892,7 @@ void plan(const Scene& s, const Geometry& geometry) {
   if (s.steady_tolerance > 0 && g > 0 && k > 0) {
     // The transient decays with the Darcy-Brinkman time rho k / (mu porosity)
     // or the cell's slowest viscous mode 1 / (nu k_min^2), the longer.
-    double longest = 0.0;
-    for (int d = 0; d < D; ++d) longest = std::max(longest, s.box[d]);
+    const double longest = longest_side(s);
     const double tau = std::max(s.rho0 * k / (s.mu * porosity), longest * longest * s.rho0 / (4 * M_PI * M_PI * s.mu));
     const double t_steady = std::min(s.end_time, tau * std::log(1 / s.steady_tolerance));
     std::printf(

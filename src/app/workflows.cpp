@@ -41,9 +41,7 @@ RunOptions sub_run(const RunOptions& o, const std::string& name) {
 }  // namespace
 
 int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOptions& opt) {
-  double g = 0.0;
-  for (double f : base.body_force) g += f * f;
-  g = std::sqrt(g);
+  const double g = body_force_magnitude(base);
   if (g == 0) throw SceneError(opt.scene_file + ": key 'forcing.body_force': the Darcy fit needs a forcing direction");
   for (std::size_t i = 0; i < forces.size(); ++i) {
     if (!(forces[i] > 0) || !std::isfinite(forces[i]))
@@ -189,9 +187,7 @@ nlohmann::ordered_json rows(const Eigen::MatrixXd& m) {
 int permeability_tensor(const Scene& base, const RunOptions& opt) {
   const std::string& file = opt.scene_file;
   const int D = base.dim;
-  double g = 0.0;
-  for (double f : base.body_force) g += f * f;
-  g = std::sqrt(g);
+  const double g = body_force_magnitude(base);
   if (g == 0) throw SceneError(file + ": key 'forcing.body_force': the tensor needs a body-force magnitude");
   OutputDir out(opt.output, opt.overwrite);
   // Off-diagonal entries are small differences: 0.1 % unless the scene sets a tolerance.

@@ -3,7 +3,9 @@
 // Each field is the scene key of its comment; its initialiser is the default
 // that a file may omit, and the key reference (cases/README.md) prints it.
 // The physics symbols rho0, mu, c, dx, box and dim keep their names.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -106,6 +108,30 @@ struct Scene {
   bool grid_fields = true;         // snapshots carry velocity and pressure on the lattice's points
   bool plane_velocities = false;   // sample the paper's two plane averages
 };
+
+// |F_b|, the body force's magnitude [m/s^2].
+inline double body_force_magnitude(const Scene& s) {
+  double g2 = 0.0;
+  for (int d = 0; d < s.dim; ++d) g2 += s.body_force[d] * s.body_force[d];
+  return std::sqrt(g2);
+}
+
+// The cell's longest side [m].
+inline double longest_side(const Scene& s) {
+  double L = 0.0;
+  for (int d = 0; d < s.dim; ++d) L = std::max(L, s.box[d]);
+  return L;
+}
+
+// Morris, Fox & Zhu (1997): the sound speed [m/s] that keeps density
+// variations near `variation` for a flow of speed `speed` [m/s] driven by
+// the body force across the cell's longest side L:
+// c^2 = max(V^2, nu V / L, |F_b| L) / variation.
+
+inline double morris_sound_speed(const Scene& s, double speed, double variation) {
+  const double L = longest_side(s), nu = s.mu / s.rho0;
+  return std::sqrt(std::max({speed * speed, nu * speed / L, body_force_magnitude(s) * L}) / variation);
+}
 
 // Exact walls are in effect: dummy walls on analytic grains or slabs with
 // wall_surface = exact (an image's true surface is the voxel face, where

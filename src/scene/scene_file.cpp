@@ -880,16 +880,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 }
 
 double auto_sound_speed(const Scene& s) {
-  // Morris, Fox & Zhu (1997): a relative density variation delta needs
-  // c^2 >= max(V^2, nu V / L, F L) / delta. In a forced Stokes flow F L
-  // dominates (V^2 / (F L) and nu V / (F L^2) are small when Re is), and V
-  // is known in advance only for moving walls.
-  double L = 0.0, F2 = 0.0, V = 0.0;
-  for (int d = 0; d < s.dim; ++d) L = std::max(L, s.box[d]), F2 += s.body_force[d] * s.body_force[d];
+  // morris_sound_speed: in a forced Stokes flow |F_b| L dominates (V^2 /
+  // (F L) and nu V / (F L^2) are small when Re is), and V is known in
+  // advance only for moving walls.
+  double V = 0.0;
   for (const auto& g : s.solids)
     for (int d = 0; d < s.dim; ++d) V = std::max(V, std::abs(g.velocity[d]));
-  const double nu = s.mu / s.rho0;
-  return std::sqrt(std::max({V * V, nu * V / L, std::sqrt(F2) * L}) / auto_density_variation);
+  return morris_sound_speed(s, V, auto_density_variation);
 }
 
 void round_cell_to_spacing(Scene& s, const std::string& origin) {

@@ -30,10 +30,8 @@ const char* to_string(DtLimiter l) {
 // measured deviation down to it (deviation ~ 1 / c^2).
 std::string sound_speed_hint(const Scene& scene, double v_max, double density_deviation) {
   const double delta = 0.2 * scene.density_bound;
-  double L = 0.0, F2 = 0.0;
-  for (int d = 0; d < scene.dim; ++d) L = std::max(L, scene.box[d]), F2 += scene.body_force[d] * scene.body_force[d];
-  const double nu = scene.mu / scene.rho0, F = std::sqrt(F2);
-  const double morris = std::sqrt(std::max({v_max * v_max, nu * v_max / L, F * L}) / delta);
+  const double morris = morris_sound_speed(scene, v_max, delta);
+  const double L = longest_side(scene), F = body_force_magnitude(scene);
   const double scaled = scene.c * std::sqrt(density_deviation / delta);
   std::ostringstream hint;
   hint.precision(3);

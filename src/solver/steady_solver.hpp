@@ -45,19 +45,9 @@
 #include "core/reductions.hpp"
 #include "solver/solver.hpp"
 #include "solver/state_vector.hpp"
+#include "solver/steady_iteration.hpp"
 
 namespace poresph {
-
-struct SteadyIteration {
-  long iteration = 0;
-  long evaluations = 0;              // force evaluations so far
-  double relative_residual = 0.0;    // rms |R(x_k)| over the fluid / |body force|
-  double momentum_residual = 0.0;    // rms |a| / |body force|
-  double continuity_residual = 0.0;  // rms c' |drho| / rho0 / |body force| = rms c' |div v| / |body force|
-  double superficial = 0.0;          // U_s of x_k along the forcing [m/s]
-  double error_estimate = 0.0;       // estimated |U_s(x_k) - U_s(exact)| [m/s]
-  bool finite = true;
-};
 
 // The largest Anderson depth (history length m).
 constexpr int max_anderson_depth = 32;
@@ -100,8 +90,7 @@ class SteadySolver {
       : s_(solver), m_(std::min(settings.depth, max_anderson_depth)), map_steps_(settings.map_steps) {
     const Scene& sc = solver.scene();
     const double nu = sc.mu / sc.rho0;
-    double longest = 0.0;
-    for (int d = 0; d < D; ++d) longest = std::max(longest, sc.box[d]);
+    const double longest = longest_side(sc);
     const TimeStepRule rule = solver.time_step_rule();
     if (settings.pseudo_sound_speed > 0) {
       c_pseudo_ = settings.pseudo_sound_speed;

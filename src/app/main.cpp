@@ -105,10 +105,13 @@ int main(int argc, char* argv[]) {
   run->add_option("-o,--output", opt.output, "Output directory (default: runs/<scene name>)");
   run->add_option("--set", overrides, "Override a scene key, e.g. --set run.end_time=0.1 (repeatable)");
   run->add_flag("--overwrite", opt.overwrite, "Replace the files of an existing output directory");
-  run->add_flag("-q,--quiet", opt.quiet, "No progress line");
-  run->add_option("--progress-interval", opt.progress_interval,
-                  "Seconds between progress lines when stderr is not a terminal (default 30)")
-      ->check(CLI::PositiveNumber);
+  auto add_progress = [&](CLI::App* sub) {
+    sub->add_flag("-q,--quiet", opt.quiet, "No progress line");
+    sub->add_option("--progress-interval", opt.progress_interval,
+                    "Seconds between progress lines when stderr is not a terminal (default 30)")
+        ->check(CLI::PositiveNumber);
+  };
+  add_progress(run);
   run->add_option("--restart", opt.restart,
                   "Continue the run whose output directory this is from its newest checkpoint (writing on in it)");
 
@@ -131,6 +134,7 @@ int main(int argc, char* argv[]) {
     sub->add_option("-o,--output", opt.output, "Output directory (default: runs/<scene name>-<command>)");
     sub->add_option("--set", overrides, "Override a scene key (repeatable)");
     sub->add_flag("--overwrite", opt.overwrite, "Replace the files of an existing output directory");
+    add_progress(sub);
   }
 
   auto* keys = app.add_subcommand("keys", "Print the reference of every scene-file key (Markdown)");

@@ -33,7 +33,6 @@ int sub_run_failed(const RunResult& r, const RunOptions& sub) {
 RunOptions sub_run(const RunOptions& o, const std::string& name) {
   RunOptions r = o;
   r.output = o.output + "/" + name;
-  r.quiet = true;
   r.summary = false;
   return r;
 }

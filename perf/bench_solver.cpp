@@ -16,7 +16,8 @@ using namespace poresph;
 
 namespace {
 
-Scene bench_scene(int dim, int n, bool range, bool reorder, bool cells, bool grain = true) {
+Scene bench_scene(int dim, int n, bool range, bool reorder, bool cells, bool grain = true,
+                  WallSurface surface = WallSurface::Lattice) {
   Scene s;
   s.dim = dim;
   const double L = 1e-2;
@@ -34,7 +35,7 @@ Scene bench_scene(int dim, int n, bool range, bool reorder, bool cells, bool gra
   s.reorder = reorder;
   s.neighbors = cells ? NeighborSearch::Cells : NeighborSearch::Verlet;
   s.end_time = 1.0;
-  s.wall_surface = WallSurface::Lattice;
+  s.wall_surface = surface;
   return s;
 }
 
@@ -142,11 +143,22 @@ void BM_SharedPass(benchmark::State& state) {
 // The dummy-wall pass alone: the solid particles' state from their fluid
 // neighbours (pairs counted are those of the whole scene, for comparison).
 template <int D>
-void BM_WallKernel(benchmark::State& state) {
-  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
+void wall_kernel(benchmark::State& state, const Scene& scene) {
+  BenchSolver<D> solver(scene);
   timed(state, solver.space(), [&] { solver.evaluate_wall_state(); });
   counters(state, solver, count_pairs(solver));
   state.counters["solid_particles"] = solver.solid_count();
+}
+template <int D>
+void BM_WallKernel(benchmark::State& state) {
+  wall_kernel<D>(state, bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
+}
+// With exact walls (the default of grain scenes): the wall kernel's
+// least-squares fit of the profile to each solid particle's depth.
+template <int D>
+void BM_WallKernelExact(benchmark::State& state) {
+  wall_kernel<D>(
+      state, bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3), true, WallSurface::Exact));
 }
 
 template <int D>
@@ -161,14 +173,23 @@ void BM_Binning(benchmark::State& state) {
 constexpr int batch = 10;
 
 template <int D>
-void BM_Step(benchmark::State& state) {
-  BenchSolver<D> solver(bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
+void step(benchmark::State& state, const Scene& scene) {
+  BenchSolver<D> solver(scene);
   const double pairs = count_pairs(solver);
   timed(state, solver.space(), [&] { solver.advance(1e300, batch); });
   counters(state, solver, pairs, batch);
   state.counters["steps_per_iteration"] = batch;
   state.counters["rebuilds"] = solver.rebuilds();
   state.counters["readbacks_per_step"] = double(solver.syncs()) / solver.steps();
+}
+template <int D>
+void BM_Step(benchmark::State& state) {
+  step<D>(state, bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3)));
+}
+template <int D>
+void BM_StepExact(benchmark::State& state) {
+  step<D>(state,
+          bench_scene(D, state.range(0), state.range(1), state.range(2), state.range(3), true, WallSurface::Exact));
 }
 
 // The same scene without its grain: no wall kernel, no wall branches.
@@ -212,9 +233,13 @@ BENCHMARK_TEMPLATE(BM_SharedPass, 2, 1)->Apply(default2);
 BENCHMARK_TEMPLATE(BM_SharedPass, 2, 2)->Apply(default2);
 BENCHMARK_TEMPLATE(BM_WallKernel, 3)->Apply(default3);
 BENCHMARK_TEMPLATE(BM_WallKernel, 2)->Apply(default2);
+BENCHMARK_TEMPLATE(BM_WallKernelExact, 3)->Args({46, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_WallKernelExact, 2)->Args({316, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_Binning, 3)->Apply(sizes3);
 BENCHMARK_TEMPLATE(BM_Binning, 2)->Apply(sizes2);
 BENCHMARK_TEMPLATE(BM_Step, 3)->Apply(sizes3);
 BENCHMARK_TEMPLATE(BM_Step, 2)->Apply(sizes2);
+BENCHMARK_TEMPLATE(BM_StepExact, 3)->Args({46, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_StepExact, 2)->Args({316, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_StepGrainFree, 3)->Args({46, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_StepGrainFree, 2)->Args({316, 0, 1, 0})->UseManualTime()->Unit(benchmark::kMillisecond);

@@ -3,16 +3,18 @@
 # the case's 0.2 % steady tolerance), side by side in one invocation, on the
 # cases of issue 16: 3D simple cubic at 0.155 (24 per diameter), 0.393 (30),
 # 0.5236 (32) and the 2D square array at 0.5 (64). Run alone on the machine.
-#   usage: perf/steady_vs_march.sh [PORESPH] [OUT] [--steady-only]
+#   usage: perf/steady_vs_march.sh [PORESPH] [OUT] [--steady-only|--both] [--set KEY=VALUE ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${1:-build/openmp/src/poresph} out=${2:-runs/steady-vs-march} only=${3:-}
+shift $(($# < 3 ? $# : 3))
+sets=("$@")  # scene overrides for every run
 export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
 row() {  # label method case settings...
   local label=$1 method=$2 case=$3
   shift 3
   local dir="$out/$label-$method"
-  local extra=(--set run.solver="$method")
+  local extra=(--set run.solver="$method" "${sets[@]}")
   "$exe" run "$case" "$@" "${extra[@]}" -o "$dir" --overwrite --quiet >/dev/null || true
   python3 - "$dir/result.json" "$label" "$method" <<'PY'
 import json, sys

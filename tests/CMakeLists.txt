@@ -287,7 +287,7 @@ endforeach()
 # second order at every offset, and the square arrays at solid fractions 0.6
 # and 0.7 (throats 9.2 and 3.8 spacings wide) within 1 % at 64 per diameter
 # with the continued profile in the continuity equation (measured +0.10 and
-# +0.98 %; lattice walls +7.7 and +7.5 %, the default wall pairing -1.2 and
+# +0.97 %; lattice walls +7.7 and +7.5 %, the default wall pairing -1.2 and
 # +2.4 %).
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 16,32

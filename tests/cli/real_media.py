@@ -473,7 +473,7 @@ KC_BAND = 2.5
 def packing():
     # Random packings of 300 polydisperse spheres (cases/pack-3d-*.toml), with
     # the default exact walls: Kozeny-Carman with the true porosity, and k near
-    # it (1.16 and 1.31 measured at 8 per diameter; 1.17 and 1.11 at 6 and 10
+    # it (1.20 and 1.32 measured at 8 per diameter; 1.25 and 1.14 at 6 and 10
     # per diameter for 0.4, docs/walls.md; their lattice counts the quarter
     # spacing outside each grain as solid). With lattice walls k / k_KC falls
     # from 2.64 to 1.45 between 6 and 12 per diameter (docs/geometry.md).

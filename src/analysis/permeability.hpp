@@ -15,9 +15,9 @@ struct FlowAlongForce {
   double final_superficial = 0.0;  // U_s of the final state [m/s]
   double interstitial = 0.0;       // mean fluid velocity of the final state [m/s]
   double mean_speed = 0.0;         // <|u|> over the fluid [m/s]
-  // (with exact walls both over the true fluid region: U_s / porosity and
-  // (1/V) int |u| dV / porosity)
-  double max_speed = 0.0;  // max |u| over the fluid [m/s]
+  double max_speed = 0.0;          // max |u| over the fluid [m/s]
+  // With exact walls interstitial and mean_speed are the true fluid
+  // region's: U_s / porosity and (1/V) int |u| dV / porosity.
 };
 
 struct DarcyAnalysis {

@@ -8,8 +8,8 @@
 //    the distance d to it, u = v_wall + (u_r - v_wall) d / d_r, from the
 //    cell's own fluid particle (d_r >= a quarter spacing) or, for a solid
 //    point, the fluid points of its 3^D stencil nearest the surface; the
-//    part is sampled
-//    at 8^D sub-points with the owner shape's signed distance;
+//    part is sampled at 8^D sub-points with the owner shape's signed
+//    distance;
 //  - a whole fluid cell contributes dx^D (u_i + dx^2 / 24 lap u_i), the
 //    midpoint rule with its Euler-Maclaurin term (the 2D + 1 point finite
 //    difference Laplacian, the solid points holding the wall's continued

@@ -297,6 +297,15 @@ add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_flux
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 8,16
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-us 0.5 --min-us-order 1.5 --work ${RUNS}/walls_flux)
+# The lattice phase (resolution.lattice_shift, convergence --shifts): a
+# whole-spacing shift is a translation (k to round-off), a part-spacing one
+# moves the grain, and the study's mean and standard error are its runs'.
+add_test(NAME ${PORESPH_BACKEND}.walls.lattice_shift
+         COMMAND /usr/bin/python3 ${CLI_DIR}/lattice_shift.py ${PORESPH_EXE} ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml
+                 ${RUNS}/lattice_shift)
+add_test(NAME ${PORESPH_BACKEND}.cli.bad_shift_slab
+         COMMAND ${CLI_DIR}/expect.sh 2 "poiseuille-2d.toml: key 'resolution.lattice_shift': moves grains only"
+                 ${PORESPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/poiseuille-2d.toml --set "resolution.lattice_shift=[0.5,0]")
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_throat
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${PORESPH_EXE} --fractions 0.6,0.7
                  --per-diameter 64 --surfaces exact --set numerics.wall_continuity=continued --max-error 1

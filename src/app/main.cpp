@@ -127,6 +127,11 @@ int main(int argc, char* argv[]) {
   conv->add_option("--solvers", solver_names, "march and/or steady (default: the scene's run.solver)")
       ->delimiter(',')
       ->check(CLI::IsMember({"march", "steady"}));
+  int shifts = 1;
+  conv->add_option("--shifts", shifts,
+                   "Lattice shifts per resolution: the grains moved against the particle lattice, k reported as "
+                   "their mean with its standard error (default 1: as placed)")
+      ->check(CLI::PositiveNumber);
   auto* tensor = app.add_subcommand(
       "tensor", "Permeability tensor: one forcing per axis, solved side by side, written to tensor.json");
   tensor->add_option("case", opt.scene_file, "Scene file (TOML)")->required();
@@ -198,7 +203,7 @@ int main(int argc, char* argv[]) {
         for (const auto& name : solver_names)
           solvers.push_back(name == "steady" ? poresph::SolverKind::Steady : poresph::SolverKind::March);
         if (solvers.empty()) solvers.push_back(scene.solver);
-        status = poresph::resolution_study(scene, resolutions, solvers, opt);
+        status = poresph::resolution_study(scene, resolutions, solvers, shifts, opt);
       } else
         status = poresph::run_scene(scene, opt).exit_code;
     } catch (...) {

@@ -909,7 +909,8 @@ void plan_dim(const Scene& s, const Geometry& geometry) {
 
 }  // namespace
 
-void check_scene(const Scene& s) {
+void check_scene(const Scene& given) {
+  const Scene s = placed_on_lattice(given);
   const Geometry geometry = checked_geometry(s, true);
   if (const auto ref = exact_reference(s); ref.k > 0)
     std::printf("  exact reference: k = %.6g m^2 at solid fraction %.6g (%s)\n", ref.k, nominal_solid_fraction(s),
@@ -919,7 +920,8 @@ void check_scene(const Scene& s) {
   s.dim == 2 ? plan_dim<2>(s, geometry) : plan_dim<3>(s, geometry);
 }
 
-std::vector<RunResult> run_forcings(const Scene& s, const std::vector<Forcing>& forcings) {
+std::vector<RunResult> run_forcings(const Scene& given, const std::vector<Forcing>& forcings) {
+  const Scene s = placed_on_lattice(given);
   return s.dim == 2 ? run_dim<2>(s, forcings) : run_dim<3>(s, forcings);
 }
 

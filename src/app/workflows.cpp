@@ -1,10 +1,12 @@
 #include "app/workflows.hpp"
 
 #include <Eigen/Dense>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "analysis/regime.hpp"
@@ -103,8 +105,21 @@ int darcy_fit(const Scene& base, const std::vector<double>& forces, const RunOpt
   return 0;
 }
 
+std::array<double, 3> lattice_shift_sample(int dim, int j) {
+  // Roberts' R_d sequence: the generalised golden ratio, the root of
+  // x^(d+1) = x + 1, gives the most even fill of the unit square or cube.
+  const double g = dim == 2 ? 1.324717957244746 : 1.220744084605760;
+  std::array<double, 3> shift{0, 0, 0};
+  double a = 1;
+  for (int d = 0; d < dim; ++d) {
+    a /= g;
+    shift[d] = std::fmod(j * a, 1.0);
+  }
+  return shift;
+}
+
 int resolution_study(const Scene& base, const std::vector<int>& per_diameter, const std::vector<SolverKind>& solvers,
-                     const RunOptions& opt) {
+                     int shifts, const RunOptions& opt) {
   const SolidSpec* grain = nullptr;
   for (const auto& s : base.solids)
     if (s.kind == SolidSpec::Sphere && !grain) grain = &s;
@@ -117,46 +132,93 @@ int resolution_study(const Scene& base, const std::vector<int>& per_diameter, co
       if (per_diameter[j] == per_diameter[i])
         throw SceneError("--per-diameter: " + std::to_string(per_diameter[i]) + " is listed twice");
   }
+  if (shifts < 1) throw SceneError("--shifts: expected at least 1, got " + std::to_string(shifts));
+  if (shifts > 1)
+    for (const auto& s : base.solids)
+      if (s.kind == SolidSpec::Slab)
+        throw SceneError(opt.scene_file + ": key 'wall': --shifts moves grains only, and this scene has a slab");
   OutputDir out(opt.output, opt.overwrite);
   for (SolverKind kind : solvers)
     if (kind == SolverKind::Steady && base.particles != ParticleMotion::Fixed)
       throw SceneError(opt.scene_file + ": key 'run.solver': steady needs numerics.particles = \"fixed\"");
   CsvWriter csv(out, "convergence.csv",
                 {"per_diameter", "spacing_m", "particles", "force_evaluations", "wall_time_s", "k_m2", "reference_m2",
-                 "relative_error", "reference_discrete_m2", "relative_error_discrete", "kinetic_energy_J", "solver"});
-  std::printf("\nResolution study of %s:\n  %6s %6s %10s %11s %9s %12s %12s %9s %14s\n", base.name.c_str(), "solver",
-              "D/dx", "particles", "evaluations", "wall [s]", "k [m^2]", "reference", "error", "vs discretised");
+                 "relative_error", "reference_discrete_m2", "relative_error_discrete", "kinetic_energy_J",
+                 "lattice_shift_x", "lattice_shift_y", "lattice_shift_z", "solver"});
+  std::unique_ptr<CsvWriter> means;
+  if (shifts > 1)
+    means = std::make_unique<CsvWriter>(
+        out, "convergence_shifts.csv",
+        std::vector<std::string>{"per_diameter", "spacing_m", "shifts", "k_mean_m2", "k_standard_error_m2",
+                                 "k_spread_m2", "reference_m2", "relative_error", "wall_time_s", "solver"});
+  std::printf("\nResolution study of %s%s:\n  %6s %6s %10s %11s %9s %12s %12s %9s %14s\n", base.name.c_str(),
+              shifts > 1 ? format(", %d lattice shifts per resolution", shifts).c_str() : "", "solver", "D/dx",
+              "particles", "evaluations", "wall [s]", "k [m^2]", "reference", "error", "vs discretised");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto percent = [](double e) { return std::isnan(e) ? std::string("n/a") : format("%+.2f%%", 100 * e); };
+  auto close = [&] {  // the rows finished so far
+    csv.close();
+    if (means) means->close();
+  };
   for (SolverKind kind : solvers)
     for (int n : per_diameter) {
-      Scene s = with_steady_stop(base);
-      s.solver = kind;
       const char* solver = kind == SolverKind::Steady ? "steady" : "march";
-      s.dx = grain->diameter / n;
-      const std::string origin = opt.scene_file + " at per_diameter " + std::to_string(n);
-      round_cell_to_spacing(s, origin);
-      validate_scene(s, origin);
-      const RunOptions sub = sub_run(opt, std::string(solver) + "_D_over_dx_" + std::to_string(n));
-      const RunResult r = run_scene(s, sub);
-      if (r.exit_code != 0) {
-        csv.close();  // the rows finished so far
-        return sub_run_failed(r, sub);
+      std::vector<double> ks;
+      double reference = 0, wall = 0, dx = 0;
+      for (int j = 0; j < shifts; ++j) {
+        Scene s = with_steady_stop(base);
+        s.solver = kind;
+        s.dx = grain->diameter / n;
+        const std::array<double, 3> sample = lattice_shift_sample(s.dim, j);
+        for (int d = 0; d < s.dim; ++d) s.lattice_shift[d] += sample[d];
+        const std::string origin = opt.scene_file + " at per_diameter " + std::to_string(n);
+        round_cell_to_spacing(s, origin);
+        validate_scene(s, origin);
+        std::string name = std::string(solver) + "_D_over_dx_" + std::to_string(n);
+        if (shifts > 1) name += "_shift_" + std::to_string(j);
+        const RunOptions sub = sub_run(opt, name);
+        const RunResult r = run_scene(s, sub);
+        if (r.exit_code != 0) {
+          close();
+          return sub_run_failed(r, sub);
+        }
+        // Without a reference (no exact solution, or none for the grain's
+        // particles past touching spheres) the error is n/a and NaN in the
+        // CSV, never zero.
+        const double err = r.reference > 0 ? r.k / r.reference - 1 : nan;
+        const double err_d = r.reference_discrete > 0 ? r.k / r.reference_discrete - 1 : nan;
+        std::printf("  %6s %6d %10d %11ld %9.1f %12.5g %12s %9s %14s", solver, n, r.particles, r.force_evaluations,
+                    r.wall_time, r.k, r.reference > 0 ? format("%.5g", r.reference).c_str() : "none",
+                    percent(err).c_str(), percent(err_d).c_str());
+        std::string shift_text;
+        for (int d = 0; shifts > 1 && d < s.dim; ++d)
+          shift_text += format(d ? ", %.3f" : "  shift (%.3f", s.lattice_shift[d]) + (d + 1 < s.dim ? "" : ") dx");
+        std::printf("%s\n", shift_text.c_str());
+        std::fflush(stdout);
+        csv.row({double(n), s.dx, double(r.particles), double(r.force_evaluations), r.wall_time, r.k,
+                 r.reference > 0 ? r.reference : nan, err, r.reference_discrete > 0 ? r.reference_discrete : nan, err_d,
+                 r.kinetic_energy, s.lattice_shift[0], s.lattice_shift[1], s.lattice_shift[2]},
+                solver);
+        ks.push_back(r.k);
+        reference = r.reference, wall += r.wall_time, dx = s.dx;
       }
-      // Without a reference (no exact solution, or none for the grain's
-      // particles past touching spheres) the error is n/a and NaN in the CSV,
-      // never zero.
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      const double err = r.reference > 0 ? r.k / r.reference - 1 : nan;
-      const double err_d = r.reference_discrete > 0 ? r.k / r.reference_discrete - 1 : nan;
-      auto percent = [](double e) { return std::isnan(e) ? std::string("n/a") : format("%+.2f%%", 100 * e); };
-      std::printf("  %6s %6d %10d %11ld %9.1f %12.5g %12s %9s %14s\n", solver, n, r.particles, r.force_evaluations,
-                  r.wall_time, r.k, r.reference > 0 ? format("%.5g", r.reference).c_str() : "none",
-                  percent(err).c_str(), percent(err_d).c_str());
-      csv.row({double(n), s.dx, double(r.particles), double(r.force_evaluations), r.wall_time, r.k,
-               r.reference > 0 ? r.reference : nan, err, r.reference_discrete > 0 ? r.reference_discrete : nan, err_d,
-               r.kinetic_energy},
-              solver);
+      if (shifts == 1) continue;
+      // The lattice phase's scatter: the sample standard deviation, and the
+      // mean's standard error.
+      double mean = 0, var = 0;
+      for (double k : ks) mean += k / shifts;
+      for (double k : ks) var += (k - mean) * (k - mean) / (shifts - 1);
+      const double spread = std::sqrt(var), se = spread / std::sqrt(double(shifts));
+      const double err = reference > 0 ? mean / reference - 1 : nan;
+      std::printf(
+          "  %6s %6d   mean of %d shifts: k = %.5g m^2 +- %.2g (standard error), spread %.2g (%.2f %%); "
+          "error %s +- %.2f %%\n",
+          solver, n, shifts, mean, se, spread, 100 * spread / mean, percent(err).c_str(),
+          reference > 0 ? 100 * se / reference : nan);
+      std::fflush(stdout);
+      means->row({double(n), dx, double(shifts), mean, se, spread, reference > 0 ? reference : nan, err, wall}, solver);
     }
-  csv.close();
+  close();
   return 0;
 }
 

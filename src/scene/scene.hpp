@@ -33,7 +33,10 @@ struct Scene {
   int dim = 3;
   std::array<double, 3> box{0, 0, 0};  // periodic cell side lengths [m]
   double dx = 0.0;                     // particle spacing [m]
-  std::vector<SolidSpec> solids;       // [[grain]], geometry.grains or geometry.lattice, [[wall]]
+  // Every grain moved by this many spacings against the particle lattice
+  // when a run places it (placed_on_lattice).
+  std::array<double, 3> lattice_shift{0, 0, 0};
+  std::vector<SolidSpec> solids;  // [[grain]], geometry.grains or geometry.lattice, [[wall]]
   // A segmented image ([image]): one lattice point per (coarsened) voxel,
   // solid or pore, with its crop, mirror and closed sides applied.
   std::shared_ptr<const VoxelImage> image;
@@ -131,6 +134,19 @@ inline double longest_side(const Scene& s) {
 inline double morris_sound_speed(const Scene& s, double speed, double variation) {
   const double L = longest_side(s), nu = s.mu / s.rho0;
   return std::sqrt(std::max({speed * speed, nu * speed / L, body_force_magnitude(s) * L}) / variation);
+}
+
+// The scene as a run places it: each grain's centre moved by
+// lattice_shift spacings, wrapped into the periodic cell (run_forcings and
+// check_scene apply it once; result.json echoes the centres as placed).
+inline Scene placed_on_lattice(Scene s) {
+  for (auto& g : s.solids)
+    if (g.kind == SolidSpec::Sphere)
+      for (int d = 0; d < s.dim; ++d) {
+        const double x = std::fmod(g.centre[d] + s.lattice_shift[d] * s.dx, s.box[d]);
+        g.centre[d] = x < 0 ? x + s.box[d] : x;
+      }
+  return s;
 }
 
 // Exact walls are in effect: dummy walls on analytic grains or slabs with

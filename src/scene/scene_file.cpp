@@ -301,6 +301,10 @@ const std::vector<Key>& schema() {
       given("resolution.spacing", "number", "m", "", "Particle spacing dx; the cell sides must be whole multiples."),
       given("resolution.per_diameter", "integer", "", "",
             "Instead of spacing: particles per grain diameter (dx = diameter / value)."),
+      vector("resolution.lattice_shift", "spacings", &Scene::lattice_shift,
+             "Every grain moved by this many spacings against the particle lattice (wrapped into the cell): the "
+             "lattice's phase, on which k depends at a given resolution (poresph convergence --shifts; "
+             "docs/walls.md). Grains only, not [[wall]] slabs."),
       number("fluid.density", "kg/m^3", &Scene::rho0, B::Positive, "Reference density rho0."),
       number("fluid.viscosity", "Pa s", &Scene::mu, B::Positive, "Dynamic viscosity mu."),
       // Read with fluid.max_velocity; echoed as the c chosen.
@@ -943,6 +947,11 @@ void validate_scene(const Scene& s, const std::string& origin) {
                                                       " m that dummy walls need");
     }
   }
+  if (s.lattice_shift != std::array<double, 3>{0, 0, 0})
+    for (const auto& g : s.solids)
+      if (g.kind == SolidSpec::Slab)
+        error("resolution.lattice_shift",
+              "moves grains only; a [[wall]] slab's offset to the lattice is set by its from and to");
   if (s.initial == InitialField::TaylorGreen && s.dim != 2) error("fluid.initial", "taylor_green needs dimension 2");
 }
 

@@ -303,6 +303,8 @@ add_test(NAME ${PORESPH_BACKEND}.walls.exact_flux
 add_test(NAME ${PORESPH_BACKEND}.walls.lattice_shift
          COMMAND /usr/bin/python3 ${CLI_DIR}/lattice_shift.py ${PORESPH_EXE} ${PROJECT_SOURCE_DIR}/cases/cylinder-2d-0.064.toml
                  ${RUNS}/lattice_shift)
+set_tests_properties(${PORESPH_BACKEND}.walls.lattice_shift PROPERTIES FIXTURES_SETUP lattice_shift)
+add_plot_test(convergence_shifts lattice_shift convergence ${RUNS}/lattice_shift/study)
 add_test(NAME ${PORESPH_BACKEND}.cli.bad_shift_slab
          COMMAND ${CLI_DIR}/expect.sh 2 "poiseuille-2d.toml: key 'resolution.lattice_shift': moves grains only"
                  ${PORESPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/poiseuille-2d.toml --set "resolution.lattice_shift=[0.5,0]")

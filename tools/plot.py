@@ -4,7 +4,8 @@
   plot.py timeseries RUN_DIR [OUT.png]   velocities and kinetic energy against time (paper Fig. 3b); the
                                          steady solver's U_s and residual against iteration
   plot.py darcy DIR [OUT.png]            steady U_s against body force with the fit (paper Fig. 4)
-  plot.py convergence DIR [OUT.png]      error against resolution (with order guides) and run time
+  plot.py convergence DIR [OUT.png]      error against resolution (with order guides) and run time;
+                                         with --shifts, each run and the mean with its standard error
   plot.py kinetic DIR [OUT.png]          steady kinetic energy against particle size (paper Fig. 2b)
   plot.py fractions OUT.png RUN_DIR...   k against solid fraction, SPH and exact (paper Fig. 6)
   plot.py slice RUN_DIR [OUT.png]        |u| and streamlines on the plane through the grain centre, from
@@ -110,9 +111,56 @@ def darcy(run, out):
     fig.savefig(out, dpi=150)
 
 
-def convergence(run, out):
+def convergence_shifts(run, out):
+    """A study with lattice shifts: each run's signed error as a dot, the
+    mean's with its standard error as a bar (k itself without a reference)."""
     import math
 
+    data, means = rows(f"{run}/convergence.csv"), rows(f"{run}/convergence_shifts.csv")
+    exact = not math.isnan(float(means[0]["relative_error"]))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    for solver, colour in zip(sorted({r["solver"] for r in means}), ("C0", "C1")):
+        mine = [r for r in means if r["solver"] == solver]
+        each = [r for r in data if r["solver"] == solver]
+        if exact:
+            y = [100 * float(r["relative_error"]) for r in mine]
+            bar = [100 * float(r["k_standard_error_m2"]) / float(r["reference_m2"]) for r in mine]
+            dots = [100 * float(r["relative_error"]) for r in each]
+        else:
+            y = [float(r["k_mean_m2"]) for r in mine]
+            bar = [float(r["k_standard_error_m2"]) for r in mine]
+            dots = [float(r["k_m2"]) for r in each]
+        n = [float(r["per_diameter"]) for r in mine]
+        wall = [float(r["wall_time_s"]) for r in mine]
+        a.plot([float(r["per_diameter"]) for r in each], dots, ".", color=colour, alpha=0.35,
+               label=f"{solver}, each shift")
+        for ax, x in ((a, n), (b, wall)):
+            ax.errorbar(x, y, yerr=bar, fmt="o-", color=colour, capsize=3,
+                        label=f"{solver}, mean of {mine[0]['shifts']} shifts (standard error)")
+    label = "relative error of k [%]" if exact else "k [m$^2$] (no exact reference)"
+    for ax in (a, b):
+        ax.set_xscale("log")
+        ax.set_ylabel(label)
+        if exact:
+            ax.axhline(0, color="gray", lw=0.8)
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    ticks = sorted({float(r["per_diameter"]) for r in means})
+    a.set_xticks(ticks)
+    a.set_xticklabels([f"{t:g}" for t in ticks])
+    a.xaxis.set_minor_formatter(NullFormatter())
+    a.set_xlabel("particles per grain diameter D/dx")
+    b.set_xlabel("run time of all shifts [s]")
+    fig.tight_layout()
+    fig.savefig(out, dpi=150)
+
+
+def convergence(run, out):
+    import math
+    import os
+
+    if os.path.exists(f"{run}/convergence_shifts.csv"):
+        return convergence_shifts(run, out)
     data = rows(f"{run}/convergence.csv")
     solvers = sorted({r.get("solver", "march") for r in data})
     exact = any(not math.isnan(float(r["relative_error"])) for r in data)

@@ -626,7 +626,8 @@ std::vector<SteadyReport> solve_steady(SteadySolver<D, Kernel>& steady, const Sc
       if (i < m) msg << " " << history[f][i] << " (" << i << ")";
     msg << "; estimated error of U_s " << r[f].last.error_estimate << " m/s";
     if (continued_continuity(s))
-      msg << " (exact walls: numerics.wall_continuity = \"wall\" converges in random packings, docs/walls.md)";
+      msg << " (exact walls: numerics.wall_continuity = \"wall\" converges where \"continued\" does not, "
+             "docs/walls.md)";
     r[f].diagnosis = msg.str();
   }
   return r;

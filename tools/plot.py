@@ -111,6 +111,15 @@ def darcy(run, out):
     fig.savefig(out, dpi=150)
 
 
+def resolution_axis(ax, data):
+    """The resolutions studied as the x ticks, labelled as D/dx."""
+    ticks = sorted({float(r["per_diameter"]) for r in data})
+    ax.set_xticks(ticks)
+    ax.set_xticklabels([f"{t:g}" for t in ticks])
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.set_xlabel("particles per grain diameter D/dx")
+
+
 def convergence_shifts(run, out):
     """A study with lattice shifts: each run's signed error as a dot, the
     mean's with its standard error as a bar (k itself without a reference)."""
@@ -145,11 +154,7 @@ def convergence_shifts(run, out):
             ax.axhline(0, color="gray", lw=0.8)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
-    ticks = sorted({float(r["per_diameter"]) for r in means})
-    a.set_xticks(ticks)
-    a.set_xticklabels([f"{t:g}" for t in ticks])
-    a.xaxis.set_minor_formatter(NullFormatter())
-    a.set_xlabel("particles per grain diameter D/dx")
+    resolution_axis(a, means)
     b.set_xlabel("run time of all shifts [s]")
     fig.tight_layout()
     fig.savefig(out, dpi=150)
@@ -196,11 +201,7 @@ def convergence(run, out):
     else:
         a.set_ylabel("k [m$^2$] (no exact reference)")
         b.set_ylabel("k [m$^2$] (no exact reference)")
-    ticks = sorted({float(r["per_diameter"]) for r in data})
-    a.set_xticks(ticks)
-    a.set_xticklabels([f"{t:g}" for t in ticks])
-    a.xaxis.set_minor_formatter(NullFormatter())
-    a.set_xlabel("particles per grain diameter D/dx")
+    resolution_axis(a, data)
     b.set_xlabel("run time [s]")
     for ax in (a, b):
         ax.grid(alpha=0.3, which="both")

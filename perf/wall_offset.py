@@ -10,8 +10,9 @@ usage: wall_offset.py PORESPH [--spacings 8,16,32] [--offsets 0,0.25,0.37,0.5]
 With --max-rms it exits 1 when a run's rms velocity error at the finest
 spacing exceeds PERCENT, or a run fails; with --min-order, when the rms error
 falls slower than spacing^P from the second-finest to the finest spacing
-(the test walls.exact_offset). --max-us and --min-us-order check the error
-of U_s the same way, but at the coarsest spacing (the test walls.exact_flux).
+(the test walls.exact_offset). --max-us checks the error of U_s at the
+coarsest spacing, --min-us-order its order between the two finest, as for
+the rms error (the test walls.exact_flux).
 
 Per run it prints the error of U_s (superficial velocity, hence of k, as
 result.json's permeability gives it: over the true fluid region for exact
@@ -147,9 +148,9 @@ for (n, delta, surface), e in sorted(rms_of.items()):
     if a.max_us is not None and n == ns[0] and abs(u) > a.max_us:
         print(f"FAIL: {surface} walls at offset {delta}: U_s error {u:+.3f} % at {n} spacings beyond {a.max_us} %")
         failed = True
-    if a.min_us_order is not None and n == ns[1 if len(ns) > 1 else 0] and len(ns) > 1 and (ns[0],) + key in us_of:
-        p = order(us_of, key, ns[1], ns[0])
-        print(f"{surface} walls at offset {delta}: U_s error falls at order {p:.2f} from {ns[0]} to {ns[1]} spacings")
+    if a.min_us_order is not None and n == ns[-1] and len(ns) > 1 and (ns[-2],) + key in us_of:
+        p = order(us_of, key, ns[-1], ns[-2])
+        print(f"{surface} walls at offset {delta}: U_s error falls at order {p:.2f} from {ns[-2]} to {n} spacings")
         if p < a.min_us_order:
             print(f"FAIL: order {p:.2f} < {a.min_us_order}")
             failed = True

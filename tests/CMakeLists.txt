@@ -293,10 +293,12 @@ add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 16,32
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.05 --min-order 1.8 --work ${RUNS}/walls_offset)
 # U_s over the true fluid region (analysis/surface_quadrature.hpp): within
-# 0.5 % at 8 spacings across at every offset, falling at order 1.5 or more.
+# 0.5 % at 8 spacings across at every offset, falling at order 1.5 or more
+# from 16 to 32 (from 8 to 16 the error, 0.05-0.4 %, mixes signs of the
+# flow's and the cut cells' parts: order 0.8 at offset 0.37).
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_flux
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 8,16
-                 --offsets 0,0.25,0.37,0.5 --surfaces exact --max-us 0.5 --min-us-order 1.5 --work ${RUNS}/walls_flux)
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 8,16,32
+                 --offsets 0,0.25,0.37,0.45,0.5 --surfaces exact --max-us 0.5 --min-us-order 1.5 --work ${RUNS}/walls_flux)
 # The lattice phase (resolution.lattice_shift, convergence --shifts): a
 # whole-spacing shift is a translation (k to round-off), a part-spacing one
 # moves the grain, and the study's mean and standard error are its runs'.

@@ -6,8 +6,8 @@
 //  - a lattice cell the true surface cuts contributes the integral over its
 //    fluid part of the profile that vanishes at the wall and is linear in
 //    the distance d to it, u = v_wall + (u_r - v_wall) d / d_r, from the
-//    cell's own fluid particle (d_r >= a quarter spacing) or, for a solid
-//    point, the fluid points of its 3^D stencil nearest the surface; the
+//    cell's own fluid particle where d_r >= a quarter spacing, else the
+//    fluid points of its 3^D stencil nearest the surface at that depth; the
 //    part is sampled at 8^D sub-points with the owner shape's signed
 //    distance;
 //  - a whole fluid cell contributes dx^D (u_i + dx^2 / 24 lap u_i), the
@@ -75,7 +75,8 @@ TrueRegionFlow true_region_flow(const Scene& scene, const LatticeVelocities& L) 
     for (int d = 0; d < D; ++d, o /= 3) c[d] += o % 3 - 1;
     return c;
   };
-  constexpr int sub = 8;  // sub-points per axis of a cut cell
+  constexpr int sub = 8;                    // sub-points per axis of a cut cell
+  constexpr double reference_depth = 0.25;  // [spacings] the least depth of a cut cell's reference point
   int subs = 1;
   for (int d = 0; d < D; ++d) subs *= sub;
   const double half_diagonal = 0.5 * dx * std::sqrt(double(D));
@@ -129,26 +130,34 @@ TrueRegionFlow true_region_flow(const Scene& scene, const LatticeVelocities& L) 
     }
     if (fluid_subs == 0 || shape < 0) continue;  // a solid cell the surface does not reach
     // A cut cell: the reference point of its linear profile, the cell's own
-    // fluid particle or the stencil's fluid points nearest the surface (their
-    // mean where several are equally near, so that the rule keeps the
-    // lattice's symmetries).
+    // fluid particle where it lies at least reference_depth from the
+    // surface, else the stencil's fluid points nearest the surface among
+    // those that do (their mean where several are equally near, so that the
+    // rule keeps the lattice's symmetries), else (a throat too narrow for
+    // that) its fluid points nearest the surface. A reference nearer the
+    // surface would scale its velocity's error by the cell's fluid depth
+    // over its own.
     std::array<double, 3> u_ref{0, 0, 0};
     double d_ref = 0.0;
     int refs = 0;
-    if (L.fluid[k]) {
+    auto nearest_fluid = [&](double least) {
+      for (int o = 0; o < stencil; ++o) {
+        const std::array<int, 3> cj = stencil_point(c, o);
+        const long j = index(cj);
+        if (!L.fluid[j]) continue;
+        const double dj = shapes[shape].signed_distance(position(cj), box);
+        if (dj <= 0 || dj < least || (refs > 0 && dj > d_ref + 1e-9 * dx)) continue;
+        if (refs == 0 || dj < d_ref - 1e-9 * dx) u_ref = {0, 0, 0}, refs = 0, d_ref = dj;
+        for (int a = 0; a < D; ++a) u_ref[a] += L.v[3 * j + a];
+        ++refs;
+      }
+    };
+    if (L.fluid[k] && s >= reference_depth * dx) {
       for (int a = 0; a < D; ++a) u_ref[a] = L.v[3 * k + a];
       d_ref = s, refs = 1;
     }
-    for (int o = 0; !L.fluid[k] && o < stencil; ++o) {
-      const std::array<int, 3> cj = stencil_point(c, o);
-      const long j = index(cj);
-      if (!L.fluid[j]) continue;
-      const double dj = shapes[shape].signed_distance(position(cj), box);
-      if (dj <= 0 || (refs > 0 && dj > d_ref + 1e-9 * dx)) continue;
-      if (refs == 0 || dj < d_ref - 1e-9 * dx) u_ref = {0, 0, 0}, refs = 0, d_ref = dj;
-      for (int a = 0; a < D; ++a) u_ref[a] += L.v[3 * j + a];
-      ++refs;
-    }
+    if (refs == 0) nearest_fluid(reference_depth * dx);
+    if (refs == 0) nearest_fluid(0.0);
     if (refs == 0) continue;  // no fluid beside it: a cell sealed off
     for (int a = 0; a < D; ++a) u_ref[a] /= refs;
     const SolidSpec& solid = scene.solids[shape];

@@ -329,8 +329,8 @@ RunResult write_result(const Scene& s, const RunOptions& opt, const OutputDir& o
     flow.interstitial = along(o.stats.mean);
     flow.mean_speed = o.stats.mean_speed;
     // Exact walls on the lattice: U_s, the mean velocity and the mean speed
-    // over the true fluid region, not the fluid particles (which leave out
-    // the solid margin at the surface). A marching's steady estimate is
+    // over the true fluid region, not the fluid particles' midpoint sum
+    // (whose cells the surface cuts anywhere). A marching's steady estimate is
     // scaled by its final state's ratio.
     if (exact_walls(s) && s.particles != ParticleMotion::Moving && flow.final_superficial != 0.0) {
       const TrueRegionFlow t = true_region_flow<D>(s, lattice_velocities(solver));

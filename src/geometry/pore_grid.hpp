@@ -15,10 +15,6 @@
 
 namespace poresph {
 
-// numerics.wall_surface = "exact": lattice points this many spacings or
-// less outside an analytic surface are solid.
-constexpr double exact_surface_margin = 0.25;
-
 enum class GridPoint : std::uint8_t { Fluid = 0, Solid = 1, Buried = 2 };  // Buried: solid, no particle
 
 struct PoreGrid {

@@ -335,7 +335,7 @@ const std::vector<Key>& schema() {
           "numerics.wall_surface", &Scene::wall_surface,
           "Dummy walls, grains and slabs: exact (the no-slip at the true surface: the fluid's velocity profile, "
           "fitted by a quadratic that vanishes there, continued into the solid particles; every lattice point inside "
-          "a grain and within a quarter spacing outside a surface is solid) or lattice (where the lattice's solid "
+          "a grain or slab, or within 0.05 spacings outside it, is solid) or lattice (where the lattice's solid "
           "particles end, about half a spacing beyond them). Paper walls and images take lattice (an image's "
           "surface is the voxel face)."),
       option("numerics.wall_continuity", &Scene::wall_continuity,

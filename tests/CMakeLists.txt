@@ -294,8 +294,8 @@ add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.05 --min-order 1.8 --work ${RUNS}/walls_offset)
 # U_s over the true fluid region (analysis/surface_quadrature.hpp): within
 # 0.5 % at 8 spacings across at every offset, falling at order 1.5 or more
-# from 16 to 32 (from 8 to 16 the error, 0.05-0.4 %, mixes signs of the
-# flow's and the cut cells' parts: order 0.8 at offset 0.37).
+# from 16 to 32 (with numerics.wall_margin = 0.05 the error at 8 spacings is
+# 0.07-0.41 % and of mixed parts, order 0.6 from 8 to 16 at offset 0.45).
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_flux
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 8,16,32
                  --offsets 0,0.25,0.37,0.45,0.5 --surfaces exact --max-us 0.5 --min-us-order 1.5 --work ${RUNS}/walls_flux)
@@ -310,6 +310,14 @@ add_plot_test(convergence_shifts lattice_shift convergence ${RUNS}/lattice_shift
 add_test(NAME ${PORESPH_BACKEND}.cli.bad_shift_slab
          COMMAND ${CLI_DIR}/expect.sh 2 "poiseuille-2d.toml: key 'resolution.lattice_shift': moves grains only"
                  ${PORESPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/poiseuille-2d.toml --set "resolution.lattice_shift=[0.5,0]")
+# numerics.wall_margin: its range, and a margin of half a spacing takes the
+# channel's fluid row nearest a wall (240 fluid particles at the default).
+add_test(NAME ${PORESPH_BACKEND}.cli.bad_wall_margin
+         COMMAND ${CLI_DIR}/expect.sh 2 "poiseuille-2d.toml: key 'numerics.wall_margin': expected 0.05 to 0.5 spacings"
+                 ${PORESPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/poiseuille-2d.toml --set numerics.wall_margin=0.01)
+add_test(NAME ${PORESPH_BACKEND}.walls.margin
+         COMMAND ${PORESPH_EXE} check ${PROJECT_SOURCE_DIR}/cases/poiseuille-2d.toml --set numerics.wall_margin=0.5)
+set_tests_properties(${PORESPH_BACKEND}.walls.margin PROPERTIES PASS_REGULAR_EXPRESSION "particles: 232 fluid \\+ 48 solid")
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_throat
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${PORESPH_EXE} --fractions 0.6,0.7
                  --per-diameter 64 --surfaces exact --set numerics.wall_continuity=continued --max-error 1

@@ -82,10 +82,6 @@ double volume_matched_radius(const PoreGrid& g, const std::array<double, 3>& box
   return best_cut;
 }
 
-// Exact walls: lattice points this many spacings or less outside an
-// analytic surface are solid.
-constexpr double exact_surface_margin = 0.05;
-
 // `vanished`: grains with no lattice point inside.
 PoreGrid tag(const Scene& s, long& vanished) {
   PoreGrid g;
@@ -101,14 +97,10 @@ PoreGrid tag(const Scene& s, long& vanished) {
   g.point.assign(g.size(), GridPoint::Fluid);
   // Every point inside a grain or slab is solid (lattice walls may match
   // the grain's volume instead), and with exact walls so is a point within
-  // exact_surface_margin outside a surface: a fluid particle nearer than
-  // that spoils the flow (a channel 8 spacings across: U_s +0.51 % with one
-  // 0.001 spacings from the wall, a diverging solve with one on it). The
-  // margin is small because the continuity equation sees its points at the
-  // wall's own velocity: a quarter spacing moved k in the 2D arrays' throats
-  // by about -1 % at 64 per diameter (docs/walls.md, The solid margin).
+  // numerics.wall_margin spacings outside a surface: the continuity equation
+  // sees those at the wall's own velocity (docs/walls.md, The solid margin).
   const bool exact = exact_walls(s);
-  const double margin = exact ? exact_surface_margin * s.dx : 0.0;
+  const double margin = exact ? s.wall_margin * s.dx : 0.0;
   for (const auto& sp : s.solids) {
     if (sp.kind == SolidSpec::Sphere) {
       Ball ball{sp.centre, 0.5 * sp.diameter + margin};

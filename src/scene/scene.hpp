@@ -65,6 +65,9 @@ struct Scene {
   // Exact: the fluid's profile fitted to vanish at the true surface and
   // continued into the solid (DummyWallState); in effect per exact_walls().
   WallSurface wall_surface = WallSurface::Exact;
+  // Exact walls: lattice points this many spacings or less outside an
+  // analytic surface are solid (docs/walls.md, The solid margin).
+  double wall_margin = 0.25;
   // Continued: exact walls under the steady solver only.
   WallContinuity wall_continuity = WallContinuity::Wall;
   ViscosityForm viscosity = ViscosityForm::Morris;

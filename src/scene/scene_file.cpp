@@ -335,9 +335,14 @@ const std::vector<Key>& schema() {
           "numerics.wall_surface", &Scene::wall_surface,
           "Dummy walls, grains and slabs: exact (the no-slip at the true surface: the fluid's velocity profile, "
           "fitted by a quadratic that vanishes there, continued into the solid particles; every lattice point inside "
-          "a grain or slab, or within 0.05 spacings outside it, is solid) or lattice (where the lattice's solid "
+          "a grain or slab, or within numerics.wall_margin outside it, is solid) or lattice (where the lattice's solid "
           "particles end, about half a spacing beyond them). Paper walls and images take lattice (an image's "
           "surface is the voxel face)."),
+      number("numerics.wall_margin", "spacings", &Scene::wall_margin, B::NonNegative,
+             "Exact walls: lattice points this far or less outside a surface are solid, 0.05 to 0.5. The continuity "
+             "equation sees them at the wall's own velocity: 0.25 offsets the positive error of under-resolved "
+             "throats (random packings at 6-10 per diameter); 0.05 converges at second order where throats are "
+             "resolved, from above (docs/walls.md, The solid margin)."),
       option("numerics.wall_continuity", &Scene::wall_continuity,
              "The velocity of a solid particle in the fluid's continuity equation: wall (the wall's own, with the "
              "compression handed back: energy-conserving; the steady solver's answer is the marching's, and it "
@@ -854,6 +859,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
               "matched needs numerics.wall_surface = \"lattice\": exact walls (the default) put the no-slip at the "
               "true surface and take every lattice point inside a grain (inside)");
     s.grain_volume = GrainVolume::Inside;
+  }
+  if (get("numerics", "wall_margin")) {
+    if (s.wall_surface != WallSurface::Exact)
+      r.error("numerics.wall_margin", "needs exact walls (numerics.wall_surface = \"exact\", grains or slabs)");
+    else if (s.wall_margin < 0.05 || s.wall_margin > 0.5)
+      r.error("numerics.wall_margin", "expected 0.05 to 0.5 spacings, got " + format_number(s.wall_margin) +
+                                          " (a fluid particle nearer the surface spoils the flow, docs/walls.md)");
   }
   if (s.wall_continuity == WallContinuity::Continued &&
       (s.wall_surface != WallSurface::Exact || s.solver != SolverKind::Steady))

@@ -338,7 +338,7 @@ const std::vector<Key>& schema() {
           "a grain or slab, or within numerics.wall_margin outside it, is solid) or lattice (where the lattice's solid "
           "particles end, about half a spacing beyond them). Paper walls and images take lattice (an image's "
           "surface is the voxel face)."),
-      number("numerics.wall_margin", "spacings", &Scene::wall_margin, B::NonNegative,
+      number("numerics.wall_margin", "spacings", &Scene::wall_margin, B::Any,
              "Exact walls: lattice points this far or less outside a surface are solid, 0.05 to 0.5. The continuity "
              "equation sees them at the wall's own velocity: 0.25 offsets the positive error of under-resolved "
              "throats (random packings at 6-10 per diameter); 0.05 converges at second order where throats are "

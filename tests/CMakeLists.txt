@@ -14,6 +14,7 @@ add_executable(poresph_tests
   test_geometry.cpp
   test_guards.cpp
   test_stepping.cpp
+  test_surface_quadrature.cpp
   test_modes.cpp
 )
 target_link_libraries(poresph_tests PRIVATE poresph::poresph GTest::gtest)

@@ -4,19 +4,24 @@
 // lattice), instead of the particles' midpoint sum (1/V) sum_i V_i u_i, and
 // (1/V) int_fluid |u| dV by the same rule:
 //  - a lattice cell the true surface cuts contributes the integral over its
-//    fluid part of the profile that vanishes at the wall and is linear in
-//    the distance d to it, u = v_wall + (u_r - v_wall) d / d_r, from the
-//    cell's own fluid particle where d_r >= a quarter spacing, else the
-//    fluid points of its 3^D stencil nearest the surface at that depth; the
-//    part is sampled at 8^D sub-points with the owner shape's signed
-//    distance;
+//    fluid part of the profile that vanishes at the wall and is quadratic in
+//    the distance d to it, u = v_wall + a d + b d^2, through a reference
+//    point at depth d_r: the cell's own fluid particle where d_r >= a
+//    quarter spacing, else the fluid points of its 3^D stencil nearest the
+//    surface at that depth; b is half the reference's second derivative
+//    along the surface normal (central differences on its 3^D stencil, the
+//    solid points holding the wall's continued profile), a follows from
+//    u_r. The part is sampled at 8^D sub-points with the owner shape's
+//    signed distance;
 //  - a whole fluid cell contributes dx^D (u_i + dx^2 / 24 lap u_i), the
 //    midpoint rule with its Euler-Maclaurin term (the 2D + 1 point finite
 //    difference Laplacian, the solid points holding the wall's continued
 //    profile).
 // The midpoint sum's error is O(dx^2) with a coefficient that changes with
 // where the surface cuts the lattice (up to 1.7 % at 8 spacings across a
-// channel); this one's is smooth in dx (docs/walls.md).
+// channel), and a linear cut-cell profile's is up to 4 % at 3 spacings;
+// this rule integrates a plane Poiseuille profile to 0.14 % at 3 spacings
+// across, at any offset (test SurfaceQuadrature, docs/walls.md).
 #include <array>
 #include <cmath>
 #include <vector>
@@ -129,7 +134,7 @@ TrueRegionFlow true_region_flow(const Scene& scene, const LatticeVelocities& L) 
       continue;
     }
     if (fluid_subs == 0 || shape < 0) continue;  // a solid cell the surface does not reach
-    // A cut cell: the reference point of its linear profile, the cell's own
+    // A cut cell: the reference point of its profile, the cell's own
     // fluid particle where it lies at least reference_depth from the
     // surface, else the stencil's fluid points nearest the surface among
     // those that do (their mean where several are equally near, so that the
@@ -137,9 +142,31 @@ TrueRegionFlow true_region_flow(const Scene& scene, const LatticeVelocities& L) 
     // that) its fluid points nearest the surface. A reference nearer the
     // surface would scale its velocity's error by the cell's fluid depth
     // over its own.
-    std::array<double, 3> u_ref{0, 0, 0};
+    std::array<double, 3> u_ref{0, 0, 0}, b_ref{0, 0, 0};
     double d_ref = 0.0;
     int refs = 0;
+    // Adds to b_ref half the second derivative along the surface normal at
+    // lattice point cj (central differences on its 3^D stencil).
+    auto add_curvature = [&](const std::array<int, 3>& cj) {
+      const Vec<D> n = shapes[shape].normal(position(cj), box);
+      const long j = index(cj);
+      for (int a = 0; a < D; ++a)
+        for (int e = 0; e < D; ++e) {
+          double h[3] = {0, 0, 0};
+          if (a == e) {
+            std::array<int, 3> lo = cj, hi = cj;
+            --lo[a], ++hi[a];
+            for (int m = 0; m < D; ++m) h[m] = L.v[3 * index(lo) + m] + L.v[3 * index(hi) + m] - 2 * L.v[3 * j + m];
+          } else {
+            std::array<int, 3> pp = cj, pm = cj, mp = cj, mm = cj;
+            ++pp[a], ++pp[e], ++pm[a], --pm[e], --mp[a], ++mp[e], --mm[a], --mm[e];
+            for (int m = 0; m < D; ++m)
+              h[m] = 0.25 * (L.v[3 * index(pp) + m] - L.v[3 * index(pm) + m] - L.v[3 * index(mp) + m] +
+                             L.v[3 * index(mm) + m]);
+          }
+          for (int m = 0; m < D; ++m) b_ref[m] += 0.5 * n[a] * n[e] * h[m] / (dx * dx);
+        }
+    };
     auto nearest_fluid = [&](double least) {
       for (int o = 0; o < stencil; ++o) {
         const std::array<int, 3> cj = stencil_point(c, o);
@@ -147,32 +174,31 @@ TrueRegionFlow true_region_flow(const Scene& scene, const LatticeVelocities& L) 
         if (!L.fluid[j]) continue;
         const double dj = shapes[shape].signed_distance(position(cj), box);
         if (dj <= 0 || dj < least || (refs > 0 && dj > d_ref + 1e-9 * dx)) continue;
-        if (refs == 0 || dj < d_ref - 1e-9 * dx) u_ref = {0, 0, 0}, refs = 0, d_ref = dj;
+        if (refs == 0 || dj < d_ref - 1e-9 * dx) u_ref = b_ref = {0, 0, 0}, refs = 0, d_ref = dj;
         for (int a = 0; a < D; ++a) u_ref[a] += L.v[3 * j + a];
+        add_curvature(cj);
         ++refs;
       }
     };
     if (L.fluid[k] && s >= reference_depth * dx) {
       for (int a = 0; a < D; ++a) u_ref[a] = L.v[3 * k + a];
+      add_curvature(c);
       d_ref = s, refs = 1;
     }
     if (refs == 0) nearest_fluid(reference_depth * dx);
     if (refs == 0) nearest_fluid(0.0);
     if (refs == 0) continue;  // no fluid beside it: a cell sealed off
-    for (int a = 0; a < D; ++a) u_ref[a] /= refs;
+    for (int a = 0; a < D; ++a) u_ref[a] /= refs, b_ref[a] /= refs;
     const SolidSpec& solid = scene.solids[shape];
-    double sum_d = 0.0;
-    for (double d : fluid_d) sum_d += d;
-    const double weight = cell / subs * sum_d / d_ref;
-    for (int a = 0; a < D; ++a) {
-      const double wall = solid.velocity[a];
-      total.superficial[a] += wall * cell * fluid_subs / subs + weight * (u_ref[a] - wall);
-    }
+    // The profile u = v_wall + a d + b d^2 through the reference (a: slope, b: b_ref).
+    std::array<double, 3> slope{0, 0, 0};
+    for (int a = 0; a < D; ++a) slope[a] = (u_ref[a] - solid.velocity[a] - b_ref[a] * d_ref * d_ref) / d_ref;
     for (double d : fluid_d) {
       double u2 = 0.0;
       for (int a = 0; a < D; ++a) {
-        const double wall = solid.velocity[a];
-        u2 += std::pow(wall + (u_ref[a] - wall) * d / d_ref, 2);
+        const double u = solid.velocity[a] + slope[a] * d + b_ref[a] * d * d;
+        total.superficial[a] += cell / subs * u;
+        u2 += u * u;
       }
       total.speed += cell / subs * std::sqrt(u2);
     }

@@ -29,6 +29,21 @@ struct Shape {
     if (kind == SolidSpec::Sphere) return compat::sqrt(norm2(box.separation(xb, centre) - r)) - radius;
     return r[axis] < 0 ? xb[axis] - r[axis] - hi : lo - xb[axis] + r[axis];
   }
+
+  // The unit normal out of the solid at the surface point nearest x.
+  KOKKOS_INLINE_FUNCTION Vec<D> normal(const Vec<D>& x, const PeriodicBox<D>& box) const {
+    Vec<D> n = Vec<D>::zero();
+    if (kind == SolidSpec::Sphere) {
+      n = box.separation(x, centre);
+      return (1.0 / compat::sqrt(norm2(n))) * n;
+    }
+    n[axis] = x[axis] - lo < hi - x[axis] ? -1.0 : 1.0;
+    return n;
+  }
+
+  // The surface's summed principal curvatures [1/m]: (D - 1) / radius for
+  // a sphere (circle), 0 for a slab.
+  KOKKOS_INLINE_FUNCTION double curvature() const { return kind == SolidSpec::Sphere ? (D - 1) / radius : 0.0; }
 };
 
 template <int D>

@@ -12,7 +12,8 @@ spacing exceeds PERCENT, or a run fails; with --min-order, when the rms error
 falls slower than spacing^P from the second-finest to the finest spacing
 (the test walls.exact_offset). --max-us checks the error of U_s at the
 coarsest spacing, --min-us-order its order between the two finest, as for
-the rms error (the test walls.exact_flux).
+the rms error (the test walls.exact_flux). An offset whose errors at both
+are below 1e-3 % (the steady solve's tolerance) is exact and has no order.
 
 Per run it prints the error of U_s (superficial velocity, hence of k, as
 result.json's permeability gives it: over the true fluid region for exact
@@ -129,8 +130,17 @@ import math
 ns = sorted({k[0] for k in rms_of})
 
 
+# Errors below this [%] are the steady solve's own (run.steady_tolerance =
+# 1e-5 of U_s): the profile is exact there and has no order to measure.
+FLOOR = 1e-3
+
+
 def order(errors, key, fine, coarse):
     return math.log(abs(errors[(coarse,) + key]) / abs(errors[(fine,) + key])) / math.log(fine / coarse)
+
+
+def exact(errors, key, fine, coarse):
+    return max(abs(errors[(coarse,) + key]), abs(errors[(fine,) + key])) < FLOOR
 
 
 for (n, delta, surface), e in sorted(rms_of.items()):
@@ -139,19 +149,25 @@ for (n, delta, surface), e in sorted(rms_of.items()):
         print(f"FAIL: {surface} walls at offset {delta}: rms error {e:.3f} % at {n} spacings > {a.max_rms} %")
         failed = True
     if a.min_order is not None and n == ns[-1] and len(ns) > 1 and (ns[-2],) + key in rms_of:
-        p = order(rms_of, key, ns[-1], ns[-2])
-        print(f"{surface} walls at offset {delta}: rms error falls at order {p:.2f} from {ns[-2]} to {n} spacings")
-        if p < a.min_order:
-            print(f"FAIL: order {p:.2f} < {a.min_order}")
-            failed = True
+        if exact(rms_of, key, ns[-1], ns[-2]):
+            print(f"{surface} walls at offset {delta}: rms error below {FLOOR} % at {ns[-2]} and {n} spacings")
+        else:
+            p = order(rms_of, key, ns[-1], ns[-2])
+            print(f"{surface} walls at offset {delta}: rms error falls at order {p:.2f} from {ns[-2]} to {n} spacings")
+            if p < a.min_order:
+                print(f"FAIL: order {p:.2f} < {a.min_order}")
+                failed = True
     u = us_of[(n, delta, surface)]
     if a.max_us is not None and n == ns[0] and abs(u) > a.max_us:
         print(f"FAIL: {surface} walls at offset {delta}: U_s error {u:+.3f} % at {n} spacings beyond {a.max_us} %")
         failed = True
     if a.min_us_order is not None and n == ns[-1] and len(ns) > 1 and (ns[-2],) + key in us_of:
-        p = order(us_of, key, ns[-1], ns[-2])
-        print(f"{surface} walls at offset {delta}: U_s error falls at order {p:.2f} from {ns[-2]} to {n} spacings")
-        if p < a.min_us_order:
-            print(f"FAIL: order {p:.2f} < {a.min_us_order}")
-            failed = True
+        if exact(us_of, key, ns[-1], ns[-2]):
+            print(f"{surface} walls at offset {delta}: U_s error below {FLOOR} % at {ns[-2]} and {n} spacings")
+        else:
+            p = order(us_of, key, ns[-1], ns[-2])
+            print(f"{surface} walls at offset {delta}: U_s error falls at order {p:.2f} from {ns[-2]} to {n} spacings")
+            if p < a.min_us_order:
+                print(f"FAIL: order {p:.2f} < {a.min_us_order}")
+                failed = True
 raise SystemExit(1 if failed else 0)

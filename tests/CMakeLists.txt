@@ -285,21 +285,22 @@ foreach(fault options directory disk signals json restart)
            COMMAND /usr/bin/python3 ${CLI_DIR}/faults.py ${PORESPH_EXE} ${RUNS}/faults_${fault} ${fault})
 endforeach()
 # Exact walls (docs/walls.md): plane Poiseuille at offsets to the lattice,
-# second order at every offset, and the square arrays at solid fractions 0.6
-# and 0.7 (throats 9.2 and 3.8 spacings wide) within 1 % at 64 per diameter
-# with the continued profile in the continuity equation (measured +0.10 and
-# +0.97 %; lattice walls +7.7 and +7.5 %, the default wall pairing -1.2 and
-# +2.4 %).
+# its velocities exact at every offset (rms error below 1e-3 %, the steady
+# solve's tolerance; with a linear continuation of the deep solid particles
+# they were 0.015-0.028 % at 32 spacings, falling at second order), and the
+# square arrays at solid fractions 0.6 and 0.7 (throats 9.2 and 3.8
+# spacings wide) within 1 % at 64 per diameter with the continued profile
+# in the continuity equation.
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 16,32
-                 --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.05 --min-order 1.8 --work ${RUNS}/walls_offset)
+                 --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.001 --min-order 1.8 --work ${RUNS}/walls_offset)
 # U_s over the true fluid region (analysis/surface_quadrature.hpp): within
-# 0.5 % at 8 spacings across at every offset, falling at order 1.5 or more
-# from 16 to 32 (with numerics.wall_margin = 0.05 the error at 8 spacings is
-# 0.07-0.41 % and of mixed parts, order 0.6 from 8 to 16 at offset 0.45).
+# 0.05 % at 8 spacings across at every offset (measured up to 0.022 %, the
+# cut cells' sub-point sampling), falling at order 1.5 or more from 16 to 32
+# where it is above the solve's tolerance.
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_flux
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 8,16,32
-                 --offsets 0,0.25,0.37,0.45,0.5 --surfaces exact --max-us 0.5 --min-us-order 1.5 --work ${RUNS}/walls_flux)
+                 --offsets 0,0.25,0.37,0.45,0.5 --surfaces exact --max-us 0.05 --min-us-order 1.5 --work ${RUNS}/walls_flux)
 # The lattice phase (resolution.lattice_shift, convergence --shifts): a
 # whole-spacing shift is a translation (k to round-off), a part-spacing one
 # moves the grain, and the study's mean and standard error are its runs'.

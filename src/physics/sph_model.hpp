@@ -20,13 +20,15 @@ struct SphModel {
   double mass;      // per particle [kg]
   double support2;  // (support radius)^2 [m^2]
   bool convection;  // fixed particles: add -(u.grad) u and -u.grad rho
-  // Exact walls: solid particles deeper than this [m] continue the fluid's
-  // profile linearly, shallower ones quadratically (DummyWallState).
+  // Exact walls: solid particles deeper than this [m] take the quadratic
+  // term of the fluid's profile from the momentum balance at the wall,
+  // shallower ones from the fit (DummyWallState).
   double fit_depth;
   // numerics.wall_continuity = "continued" (exact walls, steady solver): the
   // fluid's continuity equation takes the dummies' continued profile, not
   // the wall's own velocity (DensityMomentum).
   bool continued_continuity;
+  double nu;  // kinematic viscosity mu / rho0 [m^2/s]
 };
 
 }  // namespace poresph

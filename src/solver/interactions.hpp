@@ -141,12 +141,17 @@ struct DensityMomentum {
 // which vanishes at the surface; the particle gets v_wall + a (-d_w) + b d_w^2
 // (with numerics.wall_continuity = "continued" in the steady solver's
 // continuity equation too, DensityMomentum).
-// A plane Poiseuille profile is fitted exactly at any wall offset. The fit
-// is linear (b = 0) where the distances are too alike for the quadratic
-// term (the fit's Gram determinant below 1e-3 of its diagonal product) and
-// for particles deeper than one spacing: continued quadratically that far,
-// the profile made the steady solver stagnate on dilute arrays (residual
-// 1e-4 after 5e4 iterations at solid fraction 0.064, docs/walls.md).
+// A plane Poiseuille profile is fitted exactly at any wall offset. For
+// particles deeper than one spacing (their fitted b made the steady solver
+// stagnate on dilute arrays: residual 1e-4 after 5e4 iterations at solid
+// fraction 0.064) and where the distances are too alike for the quadratic
+// term (the fit's Gram determinant below 1e-3 of its diagonal product), the
+// tangential b comes from the momentum balance at the wall instead,
+// nu (2 b + kappa a) = -g_t (kappa: the surface's curvature), a is fitted
+// with it, and the normal part is linear. The balance leaves out the
+// tangential pressure gradient: taken from the fluid neighbours' pressures,
+// it coupled the dummies' velocities to the pressure and a mode grew
+// (docs/walls.md). A plane Poiseuille profile is then exact at every depth.
 template <int D, class Kernel, class Mem, class Neighbors, int K = 1>
 struct DummyWallState {
   SphModel<D, Kernel> model;
@@ -192,18 +197,35 @@ struct DummyWallState {
       }
     });
     // The fit's coefficients of the velocity at depth d_w: v_wall - a d_w + b d_w^2.
-    double ca = 0.0, cb = 0.0, cl = 0.0;  // weights of su1 and su2 (quadratic), of su1 (linear)
+    double ca = 0.0, cb = 0.0;  // weights of su1 and su2 (the fit's b)
+    bool balance = false;       // b from the momentum balance
+    const double dw = owner >= 0 ? -solids(owner).signed_distance(xi, model.box) : 0.0;
     if (owner >= 0 && s2 > 0.0) {
-      const double dw = -solids(owner).signed_distance(xi, model.box);
       const double det = s2 * s4 - s3 * s3;
       if (dw < model.fit_depth && det > 1e-3 * s2 * s4) {
         // a = (s4 su1 - s3 su2) / det, b = (s2 su2 - s3 su1) / det
         ca = (-dw * s4 - dw * dw * s3) / det;
         cb = (dw * s3 + dw * dw * s2) / det;
       } else {
-        cl = -dw / s2;
+        balance = true;
       }
     }
+    // The balance's profile: with P = -g_t / nu, b = (P - kappa a) / 2 and the
+    // least-squares a of u - b d^2 = a d, a = (su1_t - s3 P / 2) / (s2 - kappa s3 / 2).
+    Vec<D> n = Vec<D>::zero();
+    double kappa = 0.0;
+    if (balance) {
+      n = solids(owner).normal(xi, model.box);
+      // Capped so that a's denominator stays above s2 / 2 on grains a few spacings across.
+      kappa = compat::min(solids(owner).curvature(), s3 > 0.0 ? s2 / s3 : 0.0);
+    }
+    auto balanced = [&](const Vec<D>& g, const Vec<D>& su) {
+      Vec<D> P = (-1.0 / model.nu) * g;
+      P -= dot(P, n) * n;
+      const Vec<D> a = (1.0 / (s2 - 0.5 * kappa * s3)) * (su - dot(su, n) * n - (0.5 * s3) * P);
+      const Vec<D> b = 0.5 * (P - kappa * a);
+      return (dw * dw) * b - dw * (a + (dot(su, n) / s2) * n);
+    };
     for (int k = 0; k < K; ++k) {
       const FlowField<D, Mem>& u = fields.u[k];
       if (sum_w > 0.0) {
@@ -211,8 +233,10 @@ struct DummyWallState {
         // Tension beyond -p0/2 would map to a near-zero density: clamp it.
         const double pw = compat::max((sum_pw[k] + dot(fields.g[k], sum_rho_r_w[k])) / sum_w, -0.5 * model.eos.p0);
         u.set_state(i, model.eos.density(pw), pw);
-        if (owner >= 0)
-          store<D>(u.v, i, v_wall + (ca + cl) * su1[k] + cb * su2[k]);
+        if (balance)
+          store<D>(u.v, i, v_wall + balanced(fields.g[k], su1[k]));
+        else if (owner >= 0)
+          store<D>(u.v, i, v_wall + ca * su1[k] + cb * su2[k]);
         else
           store<D>(u.v, i, 2.0 * v_wall - (1.0 / sum_w) * sum_v_w[k]);
       } else {

@@ -56,7 +56,8 @@ Solver<D, Kernel, ExecSpace>::Solver(const Scene& scene, const Geometry& geometr
              0.0,
              scene.particles == ParticleMotion::Eulerian,
              scene.dx,
-             continued_continuity(scene)} {
+             continued_continuity(scene),
+             scene.mu / scene.rho0} {
   const double h = model_.kernel.h;
   const double eta2 = scene.eta2_over_h2 * h * h;
   // Viscous constant: xi for the Cleary form, a unit factor for Morris. By

@@ -135,39 +135,33 @@ ns = sorted({k[0] for k in rms_of})
 FLOOR = 1e-3
 
 
-def order(errors, key, fine, coarse):
-    return math.log(abs(errors[(coarse,) + key]) / abs(errors[(fine,) + key])) / math.log(fine / coarse)
-
-
-def exact(errors, key, fine, coarse):
-    return max(abs(errors[(coarse,) + key]), abs(errors[(fine,) + key])) < FLOOR
+def order_ok(errors, key, what, min_order):
+    """Whether `what`'s error falls at min_order or more from the second-finest to the finest spacing."""
+    fine, coarse = ns[-1], ns[-2]
+    e_fine, e_coarse = abs(errors[(fine,) + key]), abs(errors[(coarse,) + key])
+    label = f"{key[1]} walls at offset {key[0]}: {what} error"
+    if max(e_fine, e_coarse) < FLOOR:
+        print(f"{label} below {FLOOR} % at {coarse} and {fine} spacings")
+        return True
+    p = math.log(e_coarse / e_fine) / math.log(fine / coarse)
+    print(f"{label} falls at order {p:.2f} from {coarse} to {fine} spacings")
+    if p < min_order:
+        print(f"FAIL: order {p:.2f} < {min_order}")
+    return p >= min_order
 
 
 for (n, delta, surface), e in sorted(rms_of.items()):
     key = (delta, surface)
+    finest = n == ns[-1] and len(ns) > 1 and (ns[-2],) + key in rms_of
     if a.max_rms is not None and n == ns[-1] and e > a.max_rms:
         print(f"FAIL: {surface} walls at offset {delta}: rms error {e:.3f} % at {n} spacings > {a.max_rms} %")
         failed = True
-    if a.min_order is not None and n == ns[-1] and len(ns) > 1 and (ns[-2],) + key in rms_of:
-        if exact(rms_of, key, ns[-1], ns[-2]):
-            print(f"{surface} walls at offset {delta}: rms error below {FLOOR} % at {ns[-2]} and {n} spacings")
-        else:
-            p = order(rms_of, key, ns[-1], ns[-2])
-            print(f"{surface} walls at offset {delta}: rms error falls at order {p:.2f} from {ns[-2]} to {n} spacings")
-            if p < a.min_order:
-                print(f"FAIL: order {p:.2f} < {a.min_order}")
-                failed = True
+    if a.min_order is not None and finest and not order_ok(rms_of, key, "rms", a.min_order):
+        failed = True
     u = us_of[(n, delta, surface)]
     if a.max_us is not None and n == ns[0] and abs(u) > a.max_us:
         print(f"FAIL: {surface} walls at offset {delta}: U_s error {u:+.3f} % at {n} spacings beyond {a.max_us} %")
         failed = True
-    if a.min_us_order is not None and n == ns[-1] and len(ns) > 1 and (ns[-2],) + key in us_of:
-        if exact(us_of, key, ns[-1], ns[-2]):
-            print(f"{surface} walls at offset {delta}: U_s error below {FLOOR} % at {ns[-2]} and {n} spacings")
-        else:
-            p = order(us_of, key, ns[-1], ns[-2])
-            print(f"{surface} walls at offset {delta}: U_s error falls at order {p:.2f} from {ns[-2]} to {n} spacings")
-            if p < a.min_us_order:
-                print(f"FAIL: order {p:.2f} < {a.min_us_order}")
-                failed = True
+    if a.min_us_order is not None and finest and not order_ok(us_of, key, "U_s", a.min_us_order):
+        failed = True
 raise SystemExit(1 if failed else 0)

@@ -141,8 +141,7 @@ struct DensityMomentum {
 // which vanishes at the surface; the particle gets v_wall + a (-d_w) + b d_w^2
 // (with numerics.wall_continuity = "continued" in the steady solver's
 // continuity equation too, DensityMomentum).
-// A plane Poiseuille profile is fitted exactly at any wall offset. For
-// particles deeper than one spacing (their fitted b made the steady solver
+// For particles deeper than one spacing (their fitted b made the steady solver
 // stagnate on dilute arrays: residual 1e-4 after 5e4 iterations at solid
 // fraction 0.064) and where the distances are too alike for the quadratic
 // term (the fit's Gram determinant below 1e-3 of its diagonal product), the
@@ -151,7 +150,8 @@ struct DensityMomentum {
 // with it, and the normal part is linear. The balance leaves out the
 // tangential pressure gradient: taken from the fluid neighbours' pressures,
 // it coupled the dummies' velocities to the pressure and a mode grew
-// (docs/walls.md). A plane Poiseuille profile is then exact at every depth.
+// (docs/walls.md). A plane Poiseuille profile is continued exactly at any
+// wall offset and to every depth.
 template <int D, class Kernel, class Mem, class Neighbors, int K = 1>
 struct DummyWallState {
   SphModel<D, Kernel> model;

@@ -290,7 +290,10 @@ endforeach()
 # they were 0.015-0.028 % at 32 spacings, falling at second order), and the
 # square arrays at solid fractions 0.6 and 0.7 (throats 9.2 and 3.8
 # spacings wide) within 1 % at 64 per diameter with the continued profile
-# in the continuity equation.
+# in the continuity equation, at three placements against the lattice (two
+# of them stalled before the steady solver removed the continued pairing's
+# mean source), and 0.6 at 32 per diameter within 1 % at twelve (three
+# stalled).
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 16,32
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.001 --min-order 1.8 --work ${RUNS}/walls_offset)
@@ -322,8 +325,12 @@ add_test(NAME ${PORESPH_BACKEND}.walls.margin
 set_tests_properties(${PORESPH_BACKEND}.walls.margin PROPERTIES PASS_REGULAR_EXPRESSION "particles: 232 fluid \\+ 48 solid")
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_throat
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${PORESPH_EXE} --fractions 0.6,0.7
-                 --per-diameter 64 --surfaces exact --set numerics.wall_continuity=continued --max-error 1
+                 --per-diameter 64 --surfaces exact --set numerics.wall_continuity=continued --shifts 3 --max-error 1
                  --work ${RUNS}/walls_throat)
+add_test(NAME ${PORESPH_BACKEND}.walls.continued_placements
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/throat_convergence.py ${PORESPH_EXE} --fractions 0.6
+                 --per-diameter 32 --surfaces exact --set numerics.wall_continuity=continued --shifts 12 --max-error 1
+                 --work ${RUNS}/walls_continued)
 # The reduced stress suite (cases/stress/run.sh --reduced): stiff and extreme
 # cases, each a pass only when stable and bounded or stopped with a diagnosis.
 add_test(NAME ${PORESPH_BACKEND}.stress.reduced COMMAND bash cases/stress/run.sh --reduced ${PORESPH_EXE}

@@ -56,6 +56,21 @@ FlowStats measure_flow(const ExecSpace& space, const Particles<D, Mem>& p, doubl
   return measure_flow<D>(space, p, p, mass, cell_volume);
 }
 
+// Mean over the fluid particles of a per-particle value, e.g. FlowField::drho.
+template <int D, class ExecSpace, class Mem, class Values>
+double fluid_mean(const ExecSpace& space, const Particles<D, Mem>& p, const Values& values) {
+  double sum = 0.0;
+  int count = 0;
+  Kokkos::parallel_reduce(
+      "poresph::fluid_mean", Kokkos::RangePolicy<ExecSpace>(space, 0, p.n),
+      KOKKOS_LAMBDA(const int i, double& s, int& n) {
+        if (p.type(i) != Fluid) return;
+        s += values(i), ++n;
+      },
+      sum, count);
+  return count ? sum / count : 0.0;
+}
+
 // Mean velocity component `axis` of the fluid particles in the slab
 // |x_axis - position| < thickness / 2 (minimum image): the paper's plane average.
 template <int D, class ExecSpace, class Mem>

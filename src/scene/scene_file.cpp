@@ -348,8 +348,8 @@ const std::vector<Key>& schema() {
              "compression handed back: energy-conserving; the steady solver's answer is the marching's, and it "
              "converges in random packings) or continued (exact walls, steady solver only: the continued profile, "
              "the field the momentum equation sees; less scattered with the lattice phase in ordered arrays' narrow "
-             "throats, but it does not converge in random packings nor at about half the placements of an ordered "
-             "array on the lattice; docs/walls.md)."),
+             "throats, but it does not converge in random packings nor in 3D arrays whose grains nearly touch; "
+             "docs/walls.md)."),
       option("numerics.viscosity", &Scene::viscosity, "Viscous term: morris (Morris 1997) or cleary (paper eq 6)."),
       number("numerics.viscous_constant", "", &Scene::viscous_constant, B::Positive, "Cleary's xi (or Morris' factor).",
              "calibrated on the particle lattice"),

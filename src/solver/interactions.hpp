@@ -98,9 +98,10 @@ struct DensityMomentum {
             // momentum equation sees: with the wall's own velocity, a flow
             // across the fluid-dummy separations (a throat, not a channel)
             // meets a source next to the surface, and k swung with the
-            // lattice in ordered arrays; in random packings and at about
-            // half the placements of an ordered array it does not converge
-            // (docs/walls.md).
+            // lattice in ordered arrays; in random packings and 3D arrays
+            // whose grains nearly touch it does not converge (docs/walls.md;
+            // the steady solver removes its mean source,
+            // SteadySolver::remove_mean_source).
             drho[k] += model.mass * dot(vi[k] - (continued_j ? vj : wall_j), r) * f;
             drho[k] += w_j * u.drho(j);
           }

@@ -79,6 +79,17 @@ struct PseudoStep {
   }
 };
 
+// drho <- drho - shift over the fluid (SteadySolver::remove_mean_source).
+template <int D, class Mem>
+struct SubtractDensityRate {
+  Particles<D, Mem> p;
+  FlowField<D, Mem> u;
+  double shift;  // [kg/(m^3 s)]
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    if (p.type(i) == Fluid) u.drho(i) -= shift;
+  }
+};
+
 template <class ExecSpace, class A, class B>
 double dot(const ExecSpace& space, const A& a, const B& b) {
   double sum = 0.0;

@@ -87,7 +87,10 @@ class SteadySolver {
   // of every field. One field per body force [m/s^2]: the first in the
   // particles' own arrays, the others in their own.
   SteadySolver(Solver<D, Kernel, ExecSpace>& solver, const SteadySettings& settings, const std::vector<Vec<D>>& forces)
-      : s_(solver), m_(std::min(settings.depth, max_anderson_depth)), map_steps_(settings.map_steps) {
+      : s_(solver),
+        m_(std::min(settings.depth, max_anderson_depth)),
+        map_steps_(settings.map_steps),
+        mean_free_continuity_(continued_continuity(solver.scene())) {
     const Scene& sc = solver.scene();
     const double nu = sc.mu / sc.rho0;
     const double longest = longest_side(sc);
@@ -230,6 +233,7 @@ class SteadySolver {
         "poresph::scatter_state", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, s_.particles().n),
         ScatterState<D, memory_space>{s_.particles(), s_.particles(), f.x_prev, s_.model().eos, 1.0 / q_per_rho_});
     s_.evaluate_forces(FieldSet<D, memory_space, 1>{{s_.particles()}, {f.g}});
+    remove_mean_source(s_.particles());
   }
 
  private:
@@ -275,6 +279,25 @@ class SteadySolver {
     FieldSet<D, memory_space, K> set;
     for (int j = 0; j < K; ++j) set.u[j] = fields_[on[j]].u, set.g[j] = fields_[on[j]].g;
     s_.evaluate_forces(set);
+    for (int j = 0; j < K; ++j) remove_mean_source(set.u[j]);
+  }
+
+  // With the continued profile in the continuity equation
+  // (numerics.wall_continuity = "continued") the fluid's density rates no
+  // longer sum to zero: the solid particles' velocities are fitted to their
+  // fluid neighbours', so the continuity equation is not the pressure
+  // gradient's adjoint. The pressure is defined up to a constant (a null
+  // mode), so that sum is a part of the residual no iterate can remove, and
+  // the iteration stalled (docs/walls.md). Its mean over the
+  // fluid is removed: the steady state then has the same small div v in
+  // every fluid particle. With the wall's own velocity the sum is zero to
+  // round-off and nothing is done.
+  void remove_mean_source(const FlowField<D, memory_space>& u) {
+    if (!mean_free_continuity_) return;
+    const auto& p = s_.particles();
+    const double mean = fluid_mean(s_.space(), p, u.drho);
+    Kokkos::parallel_for("poresph::remove_mean_source", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, p.n),
+                         SubtractDensityRate<D, memory_space>{p, u, mean});
   }
 
   // The residual and U_s of field f's current iterate, and the estimated
@@ -354,6 +377,7 @@ class SteadySolver {
 
   Solver<D, Kernel, ExecSpace>& s_;
   int m_, map_steps_;
+  bool mean_free_continuity_;  // remove_mean_source
   double c_pseudo_ = 0.0, q_per_rho_ = 0.0, rate_scale_ = 0.0, tau_ = 0.0;
   long passes_ = 0;
   std::vector<Field> fields_;

@@ -290,10 +290,10 @@ endforeach()
 # they were 0.015-0.028 % at 32 spacings, falling at second order), and the
 # square arrays at solid fractions 0.6 and 0.7 (throats 9.2 and 3.8
 # spacings wide) within 1 % at 64 per diameter with the continued profile
-# in the continuity equation, at three placements against the lattice (two
-# of them stalled before the steady solver removed the continued pairing's
-# mean source), and 0.6 at 32 per diameter within 1 % at twelve (three
-# stalled).
+# in the continuity equation, at three placements against the lattice
+# (three of the six runs stalled before the steady solver removed the
+# continued pairing's mean source), and 0.6 at 32 per diameter within 1 %
+# at twelve (three stalled).
 add_test(NAME ${PORESPH_BACKEND}.walls.exact_offset
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/perf/wall_offset.py ${PORESPH_EXE} --spacings 16,32
                  --offsets 0,0.25,0.37,0.5 --surfaces exact --max-rms 0.001 --min-order 1.8 --work ${RUNS}/walls_offset)

@@ -87,10 +87,7 @@ class SteadySolver {
   // of every field. One field per body force [m/s^2]: the first in the
   // particles' own arrays, the others in their own.
   SteadySolver(Solver<D, Kernel, ExecSpace>& solver, const SteadySettings& settings, const std::vector<Vec<D>>& forces)
-      : s_(solver),
-        m_(std::min(settings.depth, max_anderson_depth)),
-        map_steps_(settings.map_steps),
-        mean_free_continuity_(continued_continuity(solver.scene())) {
+      : s_(solver), m_(std::min(settings.depth, max_anderson_depth)), map_steps_(settings.map_steps) {
     const Scene& sc = solver.scene();
     const double nu = sc.mu / sc.rho0;
     const double longest = longest_side(sc);
@@ -282,18 +279,15 @@ class SteadySolver {
     for (int j = 0; j < K; ++j) remove_mean_source(set.u[j]);
   }
 
-  // With the continued profile in the continuity equation
-  // (numerics.wall_continuity = "continued") the fluid's density rates no
-  // longer sum to zero: the solid particles' velocities are fitted to their
-  // fluid neighbours', so the continuity equation is not the pressure
-  // gradient's adjoint. The pressure is defined up to a constant (a null
-  // mode), so that sum is a part of the residual no iterate can remove, and
-  // the iteration stalled (docs/walls.md). Its mean over the
-  // fluid is removed: the steady state then has the same small div v in
-  // every fluid particle. With the wall's own velocity the sum is zero to
-  // round-off and nothing is done.
+  // With numerics.wall_continuity = "continued" the fluid's density rates do
+  // not sum to zero (the solid particles' velocities are fitted to the
+  // fluid's, so the continuity is not the pressure gradient's adjoint), and
+  // with the pressure defined up to a constant no iterate removes that sum:
+  // the iteration stalled (docs/walls.md). Its mean over the fluid is
+  // removed, so the steady state has the same small div v everywhere. With
+  // "wall" the sum is zero to round-off and nothing is done.
   void remove_mean_source(const FlowField<D, memory_space>& u) {
-    if (!mean_free_continuity_) return;
+    if (!continued_continuity(s_.scene())) return;
     const auto& p = s_.particles();
     const double mean = fluid_mean(s_.space(), p, u.drho);
     Kokkos::parallel_for("poresph::remove_mean_source", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, p.n),
@@ -377,7 +371,6 @@ class SteadySolver {
 
   Solver<D, Kernel, ExecSpace>& s_;
   int m_, map_steps_;
-  bool mean_free_continuity_;  // remove_mean_source
   double c_pseudo_ = 0.0, q_per_rho_ = 0.0, rate_scale_ = 0.0, tau_ = 0.0;
   long passes_ = 0;
   std::vector<Field> fields_;

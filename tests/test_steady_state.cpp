@@ -98,13 +98,56 @@ struct EstimateStop {
 };
 template <class History>
 EstimateStop stop_of(History history, double tolerance) {
-  std::vector<SteadySample> h;
+  SteadyHistory h(32);
   for (long k = 0; k < 20000; ++k) {
     const auto [u, r] = history(double(k));
-    const double e = steady_error_estimate(h, u, r, 32);
+    const double e = h.push(u, r);
     if (e < 0.5 * tolerance * std::abs(u)) return {k, std::abs(u - 1.0), e};
   }
   return {};
+}
+
+TEST(SteadySolverEstimate, QueuesMatchAFullScanAcrossARestart) {
+  // The last half's extremes from the monotone queues against a scan of the
+  // whole history, on a slow damped oscillation of U_s with noise and repeated
+  // values, and after restoring the samples into a fresh history halfway.
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> step(-3, 3);
+  const std::size_t w = 8;
+  SteadyHistory h(w);
+  std::vector<SteadySample> scan;
+  long swing_decided = 0;
+  for (long k = 0; k < 800; ++k) {
+    const double u =
+        1.0 + 1e-3 * std::round(50 * std::exp(-double(k) / 400) * std::sin(2 * M_PI * double(k) / 300) + step(rng));
+    const double r = std::exp(-0.03 * double(k)) * (1.0 + 0.01 * step(rng));
+    if (k == 400) {
+      SteadyHistory fresh(w);
+      fresh.restore(h.samples());
+      h = fresh;
+    }
+    const double e = h.push(u, r);
+    double own = std::numeric_limits<double>::infinity();
+    if (scan.size() >= w && r / scan[scan.size() - w].residual < 1.0) {
+      const double rho = r / scan[scan.size() - w].residual;
+      own = std::abs(u - scan[scan.size() - w].superficial) * rho / (1.0 - rho);
+      for (std::size_t j = scan.size() - w; j < scan.size(); ++j)
+        own = std::max(own, std::abs(scan[j].superficial - u));
+    }
+    scan.push_back({u, r, own});
+    if (scan.size() < 2 * w) {
+      ASSERT_TRUE(std::isinf(e)) << k;
+      continue;
+    }
+    double window_part = 0.0;
+    for (std::size_t j = scan.size() - w; j < scan.size(); ++j) window_part = std::max(window_part, scan[j].estimate);
+    double expected = window_part;
+    for (std::size_t j = scan.size() / 2; j < scan.size(); ++j)
+      expected = std::max(expected, 0.5 * std::abs(scan[j].superficial - u));
+    ASSERT_EQ(e, expected) << k;
+    swing_decided += expected > window_part;
+  }
+  EXPECT_GT(swing_decided, 100);  // the half-history swing is tested, not only the window
 }
 
 TEST(SteadySolverEstimate, SlowOscillationOfUsIsWaitedOut) {

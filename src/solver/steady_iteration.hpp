@@ -4,6 +4,7 @@
 // U_s and the stall rule.
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <vector>
 
@@ -25,38 +26,71 @@ struct SteadySample {
   double superficial, residual, estimate;
 };
 
-// Appends iterate k (U_s = u, relative residual r) to history h (iterates
-// 0 .. k-1) and returns the estimated error of U_s [m/s]: over a window of W
-// iterations, the change of U_s across it continued geometrically at the
-// residual's rate across it, rho = r_k / r_{k-W}, so
-// |U_k - U_{k-W}| rho / (1 - rho), and at least the largest swing of U_s
-// within it (Krylov iterates are not monotone); reported as the largest such
-// value over the last W iterations, since one window's rate can be far off,
-// and at least half the largest swing of U_s over the last half of the
-// iterations: U_s can approach its limit in an oscillation far slower than
-// W, whose turning points the window alone reads as converged
-// (docs/steady-solver.md). Infinite before 2 W iterations; zero once r is
-// at round-off.
-inline double steady_error_estimate(std::vector<SteadySample>& h, double u, double r, std::size_t window) {
-  const double inf = std::numeric_limits<double>::infinity();
-  double own = inf;
-  if (h.size() >= window) {
-    const SteadySample& then = h[h.size() - window];
-    const double rho = r / then.residual;
-    if (rho < 1.0) {
-      own = std::abs(u - then.superficial) * rho / (1.0 - rho);
-      for (std::size_t j = h.size() - window; j < h.size(); ++j) own = std::max(own, std::abs(h[j].superficial - u));
+// The iterates' U_s and residuals, and the estimated error of U_s [m/s].
+// push(u, r) appends iterate k (U_s = u, relative residual r) and returns
+// the estimate: over a window of W iterations, the change of U_s across it
+// continued geometrically at the residual's rate across it,
+// rho = r_k / r_{k-W}, so |U_k - U_{k-W}| rho / (1 - rho), and at least the
+// largest swing of U_s within it (Krylov iterates are not monotone);
+// reported as the largest such value over the last W iterations, since one
+// window's rate can be far off, and at least half the largest swing of U_s
+// over the last half of the iterations: U_s can approach its limit in an
+// oscillation far slower than W, whose turning points the window alone
+// reads as converged (docs/steady-solver.md). Infinite before 2 W
+// iterations; zero once r is at round-off. The last half's extremes are
+// kept in monotone queues, so a push costs O(W), not O(k).
+class SteadyHistory {
+ public:
+  explicit SteadyHistory(std::size_t window) : window_(window) {}
+
+  double push(double u, double r) {
+    const std::vector<SteadySample>& h = samples_;
+    const double inf = std::numeric_limits<double>::infinity();
+    double own = inf;
+    if (h.size() >= window_) {
+      const SteadySample& then = h[h.size() - window_];
+      const double rho = r / then.residual;
+      if (rho < 1.0) {
+        own = std::abs(u - then.superficial) * rho / (1.0 - rho);
+        for (std::size_t j = h.size() - window_; j < h.size(); ++j) own = std::max(own, std::abs(h[j].superficial - u));
+      }
     }
+    append({u, r, own});
+    if (r < 1e-12) return 0.0;
+    if (h.size() < 2 * window_) return inf;
+    double estimate = 0.0;
+    for (std::size_t j = h.size() - window_; j < h.size(); ++j) estimate = std::max(estimate, h[j].estimate);
+    const double high = h[high_.front()].superficial, low = h[low_.front()].superficial;
+    return std::max(estimate, 0.5 * std::max(high - u, u - low));
   }
-  h.push_back({u, r, own});
-  if (r < 1e-12) return 0.0;
-  if (h.size() < 2 * window) return inf;
-  double estimate = 0.0;
-  for (std::size_t j = h.size() - window; j < h.size(); ++j) estimate = std::max(estimate, h[j].estimate);
-  for (std::size_t j = h.size() / 2; j < h.size(); ++j)
-    estimate = std::max(estimate, 0.5 * std::abs(h[j].superficial - u));
-  return estimate;
-}
+
+  const std::vector<SteadySample>& samples() const { return samples_; }
+  // Replaces the history by saved samples (a restart).
+  void restore(const std::vector<SteadySample>& s) {
+    samples_.clear();
+    high_.clear();
+    low_.clear();
+    for (const SteadySample& x : s) append(x);
+  }
+
+ private:
+  // Appends x and keeps, for the last half [n/2, n) of the n samples, the
+  // indices of U_s's decreasing maxima (high_) and increasing minima (low_).
+  void append(const SteadySample& x) {
+    samples_.push_back(x);
+    const std::size_t n = samples_.size();
+    while (!high_.empty() && samples_[high_.back()].superficial <= x.superficial) high_.pop_back();
+    while (!low_.empty() && samples_[low_.back()].superficial >= x.superficial) low_.pop_back();
+    high_.push_back(n - 1);
+    low_.push_back(n - 1);
+    while (high_.front() < n / 2) high_.pop_front();
+    while (low_.front() < n / 2) low_.pop_front();
+  }
+
+  std::size_t window_;
+  std::vector<SteadySample> samples_;
+  std::deque<std::size_t> high_, low_;
+};
 
 // The stall rule (run.stop_on_stall): after k >= stall_min_iterations
 // relative residuals r_0 .. r_{k-1}, checked every stall_check_interval,

@@ -128,6 +128,7 @@ class SteadySolver {
       f.dx = History(tag + "dx", m_, n);
       f.df = History(tag + "df", m_, n);
       f.gram = Eigen::MatrixXd::Zero(m_, m_);
+      f.history = SteadyHistory(2 * static_cast<std::size_t>(m_));
       Kokkos::parallel_for("poresph::gather_state", Kokkos::RangePolicy<ExecSpace>(s_.space(), 0, p.n),
                            GatherState<D, memory_space>{p, f.u, f.x, q_per_rho_, sc.rho0});
       fields_.push_back(f);
@@ -192,7 +193,7 @@ class SteadySolver {
       a.integers[pre + "counters"] = {f.k, f.evaluations, f.active};
       auto& h = a.reals[pre + "history"];
       h.clear();
-      for (const SteadySample& x : f.history) h.insert(h.end(), {x.superficial, x.residual, x.estimate});
+      for (const SteadySample& x : f.history.samples()) h.insert(h.end(), {x.superficial, x.residual, x.estimate});
     }
   }
   // Restores a state saved by a solver of the same scene and settings.
@@ -216,8 +217,9 @@ class SteadySolver {
         throw ArchiveError("'" + pre + "*' is malformed");
       std::copy(gram.begin(), gram.end(), f.gram.data());
       f.k = c[0], f.evaluations = c[1], f.active = c[2] != 0;
-      f.history.clear();
-      for (std::size_t j = 0; j < h.size(); j += 3) f.history.push_back({h[j], h[j + 1], h[j + 2]});
+      std::vector<SteadySample> samples;
+      for (std::size_t j = 0; j < h.size(); j += 3) samples.push_back({h[j], h[j + 1], h[j + 2]});
+      f.history.restore(samples);
     }
   }
 
@@ -242,7 +244,7 @@ class SteadySolver {
     Eigen::MatrixXd gram;
     long k = 0, evaluations = 0;
     bool active = true;
-    std::vector<SteadySample> history;  // every iterate's
+    SteadyHistory history{0};  // every iterate's U_s and residual
   };
 
   // Scatters the vector which(field) of every field in `on` into its flow
@@ -289,7 +291,7 @@ class SteadySolver {
   }
 
   // The residual and U_s of field f's current iterate, and the estimated
-  // error of U_s over windows of W = 2 m iterations (steady_error_estimate).
+  // error of U_s over windows of W = 2 m iterations (SteadyHistory).
   void measure(Field& f, SteadyIteration& it) {
     it = SteadyIteration{};
     it.iteration = f.k;
@@ -303,8 +305,7 @@ class SteadySolver {
     it.finite = std::isfinite(it.relative_residual);
     const FlowStats flow = measure_flow<D>(s_.space(), s_.particles(), f.u, s_.model().mass, s_.box().volume());
     for (int d = 0; d < D; ++d) it.superficial += flow.superficial[d] * f.along[d];
-    it.error_estimate =
-        steady_error_estimate(f.history, it.superficial, it.relative_residual, 2 * static_cast<std::size_t>(m_));
+    it.error_estimate = f.history.push(it.superficial, it.relative_residual);
     it.evaluations = f.evaluations;
   }
 

@@ -267,7 +267,7 @@ set_tests_properties(${PORESPH_BACKEND}.cli.sound_speed_auto PROPERTIES
 # channel and laminate images against their exact k, percolation and the
 # throat check, mirrored and closed image boundaries, 10 000 grains and a
 # lattice too large for the machine.
-# The random packings against Kozeny-Carman (about 2.5 min) run in the OpenMP
+# The random packings against Kozeny-Carman (about 2 min) run in the OpenMP
 # build only.
 set(_media readers malformed supercell symmetry exact percolation boundaries scale)
 if(PORESPH_BACKEND STREQUAL "OpenMP")

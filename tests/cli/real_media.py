@@ -474,16 +474,18 @@ KC_BAND = 2.5
 def packing():
     # Random packings of 300 polydisperse spheres (cases/pack-3d-*.toml), with
     # the default exact walls: Kozeny-Carman with the true porosity, and k near
-    # it (1.20 and 1.32 measured at 8 per diameter; 1.25 and 1.14 at 6 and 10
-    # per diameter for 0.4, docs/walls.md; their lattice counts the quarter
-    # spacing outside each grain as solid). With lattice walls k / k_KC falls
-    # from 2.64 to 1.45 between 6 and 12 per diameter (docs/geometry.md).
+    # it (0.4 at the case's 8 per mean diameter, 0.6 at 6, 45 spacings across
+    # the cell, to halve its run time: k / k_KC 1.20 and 1.34 measured,
+    # docs/geometry.md; their lattice counts the quarter spacing outside each
+    # grain as solid). With lattice walls k / k_KC falls from 2.64 to 1.45
+    # between 6 and 12 per diameter (docs/geometry.md).
     here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
-    for porosity, surface, band in (("0.4", "exact", (0.8, 1.5)), ("0.6", "exact", (0.8, 1.6)),
-                                    ("0.4", "lattice", (0.5, KC_BAND))):
+    for porosity, surface, band, sets in (("0.4", "exact", (0.8, 1.5), []),
+                                          ("0.6", "exact", (0.8, 1.6), ["resolution.spacing=0.000165329316444"]),
+                                          ("0.4", "lattice", (0.5, KC_BAND), [])):
         out = os.path.join(WORK, "runs", f"pack{porosity}-{surface}")
         run(["run", os.path.join(here, f"pack-3d-{porosity}.toml"), "-o", out, "--overwrite", "-q", "--set",
-             f"numerics.wall_surface={surface}"])
+             f"numerics.wall_surface={surface}"] + [a for kv in sets for a in ("--set", kv)])
         r = json.load(open(os.path.join(out, "result.json")))
         k, kc = r["permeability"]["k_m2"], r["permeability"]["kozeny_carman_m2"]
         g = r["geometry"]

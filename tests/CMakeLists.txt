@@ -377,3 +377,13 @@ if(NOT _poresph_backend STREQUAL "CUDA")
   add_test(NAME ${PORESPH_BACKEND}.cmake.kokkos_versions
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/kokkos_versions.sh ${Kokkos_DIR} ${PROJECT_SOURCE_DIR} ${PORESPH_BACKEND})
 endif()
+
+# When ctest runs several tests at once (the Serial preset), the longest
+# start first, so that none is left running alone at the end: their cost
+# is their Serial seconds in CI.
+foreach(test_cost media.scale:146 stress.reduced:55 walls.exact_throat:39 faults.restart:34 figures.fig4:28)
+  string(REPLACE ":" ";" test_cost ${test_cost})
+  list(GET test_cost 0 name)
+  list(GET test_cost 1 cost)
+  set_tests_properties(${PORESPH_BACKEND}.${name} PROPERTIES COST ${cost})
+endforeach()

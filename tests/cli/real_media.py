@@ -475,7 +475,7 @@ def packing():
     # Random packings of 300 polydisperse spheres (cases/pack-3d-*.toml), with
     # the default exact walls: Kozeny-Carman with the true porosity, and k near
     # it (0.4 at the case's 8 per mean diameter, 0.6 at 6, 45 spacings across
-    # the cell, to halve its run time: k / k_KC 1.20 and 1.34 measured,
+    # the cell, to halve its run time: k / k_KC 1.11 and 1.34 measured,
     # docs/geometry.md; their lattice counts the quarter spacing outside each
     # grain as solid). With lattice walls k / k_KC falls from 2.64 to 1.45
     # between 6 and 12 per diameter (docs/geometry.md).
